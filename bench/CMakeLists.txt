@@ -1,0 +1,11 @@
+# Benchmarks print figures; they are never run by ctest. `make bench` builds and runs them.
+file(GLOB GW_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+set(GW_BENCH_TARGETS "")
+foreach(src ${GW_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(bench_${name} ${src})
+  target_link_libraries(bench_${name} PRIVATE gw_common gw_motion gw_deckflow gw_loads gw_structcheck)
+  target_compile_definitions(bench_${name} PRIVATE GW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  list(APPEND GW_BENCH_TARGETS bench_${name})
+endforeach()
+add_custom_target(bench DEPENDS ${GW_BENCH_TARGETS})

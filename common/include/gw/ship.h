@@ -1,0 +1,75 @@
+// A ship as every stage sees it, loaded from data/ships/<name>.toml (gw::load_ship).
+// Frame: ship-fixed (body) x forward, y to port, z up, origin at midships on the calm
+// waterline (docs/conventions.md). The ship file may give Table 1 values in another
+// longitudinal origin; `table1.x_origin_m` says where that origin lies in our frame.
+#pragma once
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace gw {
+
+// SSC-423 Table 1 as published (comparison targets, not inputs to the physics).
+struct Table1 {
+  double S = 0, V = 0, LCB = 0, VCB = 0, Awp = 0, LCF = 0, BML = 0, BMT = 0, VCG = 0, GML = 0, GMT = 0;
+  double LWL = 0, BWL = 0, T = 0, LOA = 0, B = 0;
+  double x_origin_m = 0;  // body-frame x of Table 1's longitudinal origin (e.g. +LWL/2 for an FP origin)
+};
+
+struct MassProperties {
+  double mass_kg = 0;
+  Eigen::Vector3d cog = Eigen::Vector3d::Zero();        // m, body frame
+  Eigen::Vector3d gyration = Eigen::Vector3d::Zero();   // kxx, kyy, kzz about the CoG, m
+};
+
+// A vertical wall on deck between two points of the deck plane (body x, y), from the
+// deck up to height_m above it. Its wetted side is the one its `normal` (unit, in the
+// deck plane, pointing from the wall into the water) faces. group: one of
+// gw::schema::surface_group_names().
+struct DeckWall {
+  std::string group;
+  Eigen::Vector2d a = Eigen::Vector2d::Zero(), b = Eigen::Vector2d::Zero();
+  double height_m = 0;
+  Eigen::Vector2d normal = Eigen::Vector2d::Zero();
+};
+
+struct DeckEdgePoint {
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();       // body frame, on the deck edge (deck at side)
+  int side = 0;                                      // +1 port, -1 starboard, 0 stem
+  Eigen::Vector2d normal = Eigen::Vector2d::Zero();  // outward edge normal in the deck plane
+};
+
+// The deck region the deck-flow model covers (forward of the tracked bulkhead), given by
+// stations: at each x (increasing), the deck half-breadth and the deck-at-side height
+// above the calm waterline; between stations linear. Deck surface:
+//   z_deck(x, y) = z_side(x) + camber_m * (1 - (y / half_breadth(x))^2).
+struct DeckModel {
+  std::vector<double> x;             // m, increasing, from the aft boundary to the stem
+  std::vector<double> half_breadth;  // m, >= 0 (0 at a pointed stem)
+  std::vector<double> z_side;        // m above calm waterline
+  double camber_m = 0;               // round-up of the beam at the centreline
+  double x_aft_m = 0;                // aft end of the deck-flow domain (bulkhead line or open)
+  std::vector<DeckWall> walls;       // bulwarks, bulkhead(s), house sides
+  std::vector<DeckEdgePoint> edge_points;
+  double half_breadth_at(double xq) const;
+  double z_side_at(double xq) const;
+  double z_deck(double xq, double yq) const;
+  // Closed deck outline polygon (counter-clockwise seen from above), from the stations.
+  std::vector<Eigen::Vector2d> outline() const;
+};
+
+struct Ship {
+  std::string name;
+  std::filesystem::path source;  // the TOML it came from
+  Table1 table1;
+  MassProperties mass;
+  DeckModel deck;
+  std::optional<std::filesystem::path> mesh_file;  // user hull (.gdf / .stl) instead of the parametric one
+  double rho = 1025.0;
+  std::string resolved;  // echo of every input value used (gw::cfg::CaseFile::resolved)
+};
+
+}  // namespace gw

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs the Debian packages greenwater builds and tests with; skips what is present.
+# Called by both README commands (make all-cases, make test), so a fresh machine needs nothing else.
+set -euo pipefail
+pkgs=(g++ cmake make pkg-config git
+      libeigen3-dev libhdf5-dev hdf5-tools libcli11-dev libfmt-dev libspdlog-dev
+      libgtest-dev libgmock-dev libtomlplusplus-dev
+      python3-h5py python3-numpy python3-matplotlib)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}" >&2
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
