@@ -1,0 +1,132 @@
+// HDF5 handoff: tmp+rename, schema/version checks, attributes from the registry.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "gw/errors.h"
+#include "gw/h5.h"
+
+namespace fs = std::filesystem;
+
+static fs::path tmpdir() {
+  fs::path d = fs::path(GW_BINARY_DIR) / "test-tmp" / "h5";
+  fs::create_directories(d);
+  return d;
+}
+
+static gw::Provenance prov() {
+  auto p = gw::Provenance::make("test", "unit_h5");
+  return p;
+}
+
+TEST(H5, RoundTripAndAttributes) {
+  fs::path f = tmpdir() / "motion.h5";
+  fs::remove(f);
+  {
+    gw::h5::Writer w(f, "greenwater.hydro", prov());
+    std::vector<double> om = {0.5, 1.0};
+    w.write("/omega", om);
+    std::vector<double> hd = {3.14159};
+    w.write("/heading", hd);
+    std::vector<double> a(2 * 36, 1.0);
+    w.write("/added_mass", a.data(), {2, 6, 6});
+    w.write("/radiation_damping", a.data(), {2, 6, 6});
+    w.write("/added_mass_inf", a.data(), {6, 6});
+    std::vector<double> x(12, 2.0);
+    w.write("/excitation_re", x.data(), {1, 2, 6});
+    w.write("/excitation_im", x.data(), {1, 2, 6});
+    EXPECT_TRUE(fs::exists(f.string() + ".tmp"));
+    EXPECT_FALSE(fs::exists(f));
+    w.commit();
+  }
+  EXPECT_TRUE(fs::exists(f));
+  EXPECT_FALSE(fs::exists(f.string() + ".tmp"));
+  gw::h5::Reader r(f, "greenwater.hydro");
+  gw::h5::Dims d;
+  auto am = r.read_f64("/added_mass", &d, 3);
+  EXPECT_EQ(d, (gw::h5::Dims{2, 6, 6}));
+  EXPECT_EQ(r.attr_string("/omega", "units"), "rad/s");
+  EXPECT_EQ(r.attr_string("/", "tool"), "test");
+  EXPECT_EQ(r.attr_string("/", "schema"), "greenwater.hydro");
+}
+
+TEST(H5, UncommittedWriterLeavesNothing) {
+  fs::path f = tmpdir() / "partial.h5";
+  fs::remove(f);
+  {
+    gw::h5::Writer w(f, "greenwater.hydro", prov());
+    w.write("/omega", std::vector<double>{1.0});
+  }
+  EXPECT_FALSE(fs::exists(f));
+  EXPECT_FALSE(fs::exists(f.string() + ".tmp"));
+}
+
+TEST(H5, CommitRequiresSchemaDatasets) {
+  fs::path f = tmpdir() / "incomplete.h5";
+  gw::h5::Writer w(f, "greenwater.hydro", prov());
+  w.write("/omega", std::vector<double>{1.0});
+  EXPECT_THROW(w.commit(), gw::InternalError);
+}
+
+TEST(H5, UnknownDatasetIsRefused) {
+  fs::path f = tmpdir() / "unknown.h5";
+  gw::h5::Writer w(f, "greenwater.hydro", prov());
+  EXPECT_THROW(w.write("/not_in_schema", std::vector<double>{1.0}), gw::InternalError);
+}
+
+TEST(H5, WrongSchemaNamesRebuildTarget) {
+  fs::path f = tmpdir() / "rao_as_hydro.h5";
+  {
+    gw::h5::Writer w(f, "greenwater.rao", prov());
+    for (auto p : {"/omega", "/heading"}) w.write(p, std::vector<double>{1.0});
+    std::vector<double> v(6, 0.0);
+    w.write("/omega_e", v.data(), {1, 1});
+    w.write("/rao_re", v.data(), {1, 1, 6});
+    w.write("/rao_im", v.data(), {1, 1, 6});
+    w.commit();
+  }
+  try {
+    gw::h5::Reader r(f, "greenwater.hydro");
+    FAIL();
+  } catch (const gw::BadFile& e) {
+    std::string m = e.what();
+    EXPECT_NE(m.find("greenwater.rao"), std::string::npos) << m;
+    EXPECT_NE(m.find("make -f Makefile.pipeline hydro"), std::string::npos) << m;
+    EXPECT_EQ(e.code(), gw::Exit::bad_file);
+  }
+}
+
+TEST(H5, TruncatedAndForeignFiles) {
+  fs::path f = tmpdir() / "foreign.h5";
+  { std::ofstream(f) << "this is not hdf5"; }
+  EXPECT_THROW(gw::h5::Reader(f, "greenwater.hydro"), gw::BadFile);
+  EXPECT_THROW(gw::h5::Reader(tmpdir() / "missing.h5", "greenwater.hydro"), gw::BadFile);
+  // A real file cut short.
+  fs::path good = tmpdir() / "whole.h5";
+  {
+    gw::h5::Writer w(good, "greenwater.rao", prov());
+    std::vector<double> v(6000, 1.0);
+    w.write("/omega", v.data(), {1000});
+    w.write("/heading", std::vector<double>{1.0});
+    w.write("/omega_e", v.data(), {1, 1000});
+    w.write("/rao_re", v.data(), {1, 1000, 6});
+    w.write("/rao_im", v.data(), {1, 1000, 6});
+    w.commit();
+  }
+  fs::path cut = tmpdir() / "cut.h5";
+  fs::copy_file(good, cut, fs::copy_options::overwrite_existing);
+  fs::resize_file(cut, fs::file_size(cut) / 3);
+  EXPECT_THROW(
+      {
+        gw::h5::Reader r(cut, "greenwater.rao");
+        r.read_f64("/rao_im");
+      },
+      gw::BadFile);
+}
+
+TEST(H5, SchemaPathWildcards) {
+  EXPECT_TRUE(gw::schema::path_matches("/surfaces/{group}/pressure", "/surfaces/deck/pressure"));
+  EXPECT_FALSE(gw::schema::path_matches("/surfaces/{group}/pressure", "/surfaces/deck/x/pressure"));
+  EXPECT_FALSE(gw::schema::path_matches("/surfaces/{group}/pressure", "/surfaces//pressure"));
+}
