@@ -1,0 +1,53 @@
+// motion.h5 (schema greenwater.motion, common/src/schemas/motion.cpp) as a struct, with one
+// writer and one validating reader, so the motion solver, relmotion, deckflow and the tests
+// that prescribe motions all agree on it. Arrays are row-major as in the file.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gw/stage.h"
+
+namespace gw {
+
+struct MotionRecord {
+  std::vector<double> time;          // [n_time] s
+  std::vector<double> position;      // [n_time*3] m, seakeeping
+  std::vector<double> velocity;      // [n_time*3] m/s
+  std::vector<double> acceleration;  // [n_time*3] m/s^2
+  std::vector<double> euler;         // [n_time*3] rad (roll, pitch, yaw)
+  std::vector<double> euler_rate;    // [n_time*3] rad/s
+  std::vector<double> euler_accel;   // [n_time*3] rad/s^2
+  std::vector<double> omega;         // [n_time*3] rad/s, body axes
+  std::vector<double> alpha;         // [n_time*3] rad/s^2, body axes
+  std::vector<double> edge_points;   // [n_point*3] m, body
+  std::vector<int32_t> edge_side;    // [n_point]
+  std::vector<double> edge_normal;   // [n_point*2]
+  std::vector<double> rel_elev;      // [n_time*n_point] m
+  std::vector<double> water_vel;     // [n_time*n_point*3] m/s, seakeeping
+  std::string ship;
+  double speed_ms = 0, heading_rad = 0, g = 9.81, rho = 1025.0;
+
+  size_t n_time() const { return time.size(); }
+  size_t n_point() const { return edge_side.size(); }
+  // Allocates every array for n_time x n_point, zero-filled.
+  void resize(size_t n_time, size_t n_point);
+  // Fills omega and alpha (body axes) from euler, euler_rate and euler_accel.
+  void fill_body_rates();
+};
+
+// Body angular velocity from z-y-x Euler angles and their rates: omega = T(phi, theta) * rates.
+Eigen::Vector3d euler_rates_to_omega(const Eigen::Vector3d& euler, const Eigen::Vector3d& rate);
+// d omega / dt (body axes) from angles, rates and second derivatives.
+Eigen::Vector3d euler_to_alpha(const Eigen::Vector3d& euler, const Eigen::Vector3d& rate,
+                               const Eigen::Vector3d& accel);
+// Body-to-seakeeping rotation R = Rz(psi) Ry(theta) Rx(phi).
+Eigen::Matrix3d euler_to_matrix(const Eigen::Vector3d& euler);
+
+void write_motion(const std::filesystem::path& path, const MotionRecord& m, const Provenance& prov);
+// Validates dims, strictly increasing time and finiteness; BadFile names file and dataset.
+MotionRecord read_motion(const std::filesystem::path& path);
+
+}  // namespace gw
