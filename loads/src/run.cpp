@@ -1,0 +1,329 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "gw/errors.h"
+#include "gw/h5.h"
+#include "gw/loads/loads.h"
+#include "gw/motion_file.h"
+#include "gw/schema.h"
+#include "gw/units.h"
+
+namespace gw::loads {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Group {
+  std::string name;
+  size_t n_panel = 0;
+  std::vector<double> area, center, normal, pressure, force;  // row-major as in the file
+  // results
+  std::vector<double> normal_force, force_vector, max_pressure;
+  std::vector<int32_t> max_panel;
+  PeakStats force_stats, pressure_stats;
+  bool have_split = false;
+  size_t i_max = 0;
+  double h = 0;
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();
+  PressureSplit split;
+};
+
+void check_finite(const fs::path& f, const std::string& ds, const std::vector<double>& v) {
+  for (double x : v)
+    if (!std::isfinite(x)) throw BadFile(f.string(), ds + ": non-finite value", "make -f Makefile.pipeline deckflow");
+}
+
+// Submergence and rigid-body acceleration at a body point, from motion.h5.
+class Kinematics {
+ public:
+  explicit Kinematics(MotionRecord m) : m_(std::move(m)) {}
+  double speed() const { return m_.speed_ms; }
+  double rho() const { return m_.rho; }
+  double g() const { return m_.g; }
+  // false when t is outside the motion record or it has no deck-edge points.
+  bool at(double t, const Eigen::Vector3d& r, double& h, Eigen::Vector3d& a) const {
+    const auto& T = m_.time;
+    if (T.empty() || t < T.front() - 1e-9 || t > T.back() + 1e-9 || m_.n_point() == 0) return false;
+    size_t k = size_t(std::upper_bound(T.begin(), T.end(), t) - T.begin());
+    k = std::clamp<size_t>(k, 1, T.size() - 1) - 1;
+    const double w = T.size() > 1 ? std::clamp((t - T[k]) / (T[k + 1] - T[k]), 0.0, 1.0) : 0.0;
+    const size_t k1 = T.size() > 1 ? k + 1 : k;
+    auto v3 = [&](const std::vector<double>& v) {
+      Eigen::Vector3d p(v[3 * k], v[3 * k + 1], v[3 * k + 2]), q(v[3 * k1], v[3 * k1 + 1], v[3 * k1 + 2]);
+      return Eigen::Vector3d((1 - w) * p + w * q);
+    };
+    const Eigen::Matrix3d R = euler_to_matrix(v3(m_.euler));
+    const Eigen::Vector3d om = v3(m_.omega), al = v3(m_.alpha);
+    a = R.transpose() * v3(m_.acceleration) + al.cross(r) + om.cross(om.cross(r));
+    // Nearest deck-edge point in the deck plane.
+    size_t best = 0;
+    double bd = INFINITY;
+    const size_t np = m_.n_point();
+    for (size_t i = 0; i < np; ++i) {
+      double dx = m_.edge_points[3 * i] - r.x(), dy = m_.edge_points[3 * i + 1] - r.y();
+      double d = dx * dx + dy * dy;
+      if (d < bd) {
+        bd = d;
+        best = i;
+      }
+    }
+    h = (1 - w) * m_.rel_elev[k * np + best] + w * m_.rel_elev[k1 * np + best];
+    return true;
+  }
+
+ private:
+  MotionRecord m_;
+};
+
+// A text file that appears only on commit().
+class TextOut {
+ public:
+  TextOut(fs::path p) : path_(std::move(p)), tmp_(path_.string() + ".tmp") {
+    if (path_.has_parent_path()) {
+      std::error_code ec;
+      fs::create_directories(path_.parent_path(), ec);
+    }
+    f_.open(tmp_, std::ios::binary);
+    if (!f_) throw IoError(tmp_.string(), "cannot create file");
+  }
+  ~TextOut() {
+    if (!done_) {
+      f_.close();
+      std::error_code ec;
+      fs::remove(tmp_, ec);
+    }
+  }
+  std::ofstream& os() { return f_; }
+  void commit() {
+    f_.flush();
+    if (!f_) throw IoError(tmp_.string(), "write failed");
+    f_.close();
+    std::error_code ec;
+    fs::rename(tmp_, path_, ec);
+    if (ec) throw IoError(path_.string(), "cannot rename from " + tmp_.string() + ": " + ec.message());
+    done_ = true;
+  }
+
+ private:
+  fs::path path_, tmp_;
+  std::ofstream f_;
+  bool done_ = false;
+};
+
+void write_stats(h5::Writer& w, const std::string& base, const PeakStats& s, double ci_level) {
+  w.write(base + "/peaks", s.peaks);
+  w.write(base + "/peak_times", s.peak_times);
+  w.write_scalar(base + "/threshold", s.threshold);
+  const int32_t n = int32_t(s.peaks.size());
+  w.write(base + "/count", &n, {});
+  w.write_scalar(base + "/maximum", s.maximum);
+  w.write_scalar(base + "/mean_highest_third", s.mean_highest_third);
+  if (s.fitted) {
+    w.write_scalar(base + "/gpd_shape", s.gpd.shape);
+    w.write_scalar(base + "/gpd_scale", s.gpd.scale);
+    w.write_scalar(base + "/peak_rate", s.peak_rate);
+    w.write_scalar(base + "/mpm_3h", s.mpm);
+    w.write(base + "/mpm_3h_ci", std::vector<double>{s.ci_lo, s.ci_hi});
+    w.write_scalar(base + "/ci_level", ci_level);
+  }
+}
+
+}  // namespace
+
+int run(const Options& o) {
+  if (o.atm != "ssc423" && o.atm != "standard")
+    throw BadInput("command line", "--atm", "ssc423 (1.01e5 Pa, the report's) or standard (101325 Pa)");
+  if (!(o.peaks.threshold_fraction > 0 && o.peaks.threshold_fraction < 1))
+    throw BadInput("command line", "--threshold-fraction", "a fraction in (0, 1)");
+  const std::string rebuild = "make -f Makefile.pipeline deckflow";
+  h5::Reader in(o.deckflow, "greenwater.deckflow");
+  const fs::path& f = o.deckflow;
+  h5::Dims td;
+  const auto time = in.read_f64("/time", &td, 1);
+  check_finite(f, "/time", time);
+  for (size_t i = 1; i < time.size(); ++i)
+    if (!(time[i] > time[i - 1])) throw BadFile(f.string(), "/time: not strictly increasing", rebuild);
+  const size_t nt = time.size();
+  if (!in.has("/surfaces")) throw BadFile(f.string(), "missing group /surfaces", rebuild);
+  const auto present = in.list("/surfaces");
+  const auto& known = schema::surface_group_names();
+  for (const auto& p : present)
+    if (std::find(known.begin(), known.end(), p) == known.end())
+      throw BadFile(f.string(), "/surfaces/" + p + ": not a surface group of the registry", rebuild);
+
+  std::optional<Kinematics> kin;
+  if (!o.motion.empty()) kin.emplace(read_motion(o.motion));
+  const double rho = kin ? kin->rho() : units::rho_sea;
+  const double g = kin ? kin->g() : units::g;
+  const double v_ship = kin ? kin->speed() : 0.0;
+
+  std::vector<Group> groups;
+  for (const auto& name : known) {
+    if (std::find(present.begin(), present.end(), name) == present.end()) continue;
+    Group gr;
+    gr.name = name;
+    const std::string b = "/surfaces/" + name;
+    h5::Dims ad;
+    gr.area = in.read_f64(b + "/panel_area", &ad, 1);
+    gr.n_panel = ad[0];
+    const hsize_t np = gr.n_panel;
+    in.expect_dims(b + "/panel_center", {np, 3});
+    in.expect_dims(b + "/panel_normal", {np, 3});
+    in.expect_dims(b + "/pressure", {nt, np});
+    in.expect_dims(b + "/force", {nt, np});
+    gr.center = in.read_f64(b + "/panel_center");
+    gr.normal = in.read_f64(b + "/panel_normal");
+    gr.pressure = in.read_f64(b + "/pressure");
+    gr.force = in.read_f64(b + "/force");
+    for (const auto& [ds, v] : {std::pair<std::string, const std::vector<double>*>{"/panel_area", &gr.area},
+                                {"/panel_center", &gr.center},
+                                {"/panel_normal", &gr.normal},
+                                {"/pressure", &gr.pressure},
+                                {"/force", &gr.force}})
+      check_finite(f, b + ds, *v);
+    groups.push_back(std::move(gr));
+  }
+  if (groups.empty()) throw BadFile(f.string(), "/surfaces: no surface group", rebuild);
+
+  for (auto& gr : groups) {
+    const size_t np = gr.n_panel;
+    gr.normal_force.assign(nt, 0.0);
+    gr.force_vector.assign(3 * nt, 0.0);
+    gr.max_pressure.assign(nt, 0.0);
+    gr.max_panel.assign(nt, -1);
+    for (size_t t = 0; t < nt; ++t) {
+      double fn = 0, fx = 0, fy = 0, fz = 0;
+      int32_t imax = -1;
+      double pmax = 0;
+      for (size_t i = 0; i < np; ++i) {
+        const double fi = gr.force[t * np + i];
+        fn += fi;
+        fx -= fi * gr.normal[3 * i];
+        fy -= fi * gr.normal[3 * i + 1];
+        fz -= fi * gr.normal[3 * i + 2];
+        const double p = gr.pressure[t * np + i];
+        if (imax < 0 || p > pmax) {
+          pmax = p;
+          imax = int32_t(i);
+        }
+      }
+      gr.normal_force[t] = fn;
+      gr.force_vector[3 * t] = fx;
+      gr.force_vector[3 * t + 1] = fy;
+      gr.force_vector[3 * t + 2] = fz;
+      gr.max_pressure[t] = np ? pmax : 0.0;
+      gr.max_panel[t] = imax;
+    }
+    gr.force_stats = peak_stats(time, gr.normal_force, o.peaks);
+    gr.pressure_stats = peak_stats(time, gr.max_pressure, o.peaks);
+    if (nt > 0 && np > 0) {
+      gr.i_max = size_t(std::max_element(gr.max_pressure.begin(), gr.max_pressure.end()) - gr.max_pressure.begin());
+      const size_t panel = size_t(gr.max_panel[gr.i_max]);
+      const Eigen::Vector3d r(gr.center[3 * panel], gr.center[3 * panel + 1], gr.center[3 * panel + 2]);
+      if (kin && gr.max_pressure[gr.i_max] > 0 && kin->at(time[gr.i_max], r, gr.h, gr.accel)) {
+        gr.have_split = true;
+        gr.split = split_pressure(gr.max_pressure[gr.i_max], gr.h, gr.accel.y(), gr.accel.z(), rho, g, v_ship);
+      }
+    }
+    spdlog::info("{}: max normal force {:.4g} N, max pressure {:.4g} Pa, {} / {} peaks{}", gr.name,
+                 gr.force_stats.maximum, gr.pressure_stats.maximum, gr.force_stats.peaks.size(),
+                 gr.pressure_stats.peaks.size(),
+                 gr.pressure_stats.fitted ? fmt::format(", pressure mpm_3h {:.4g} Pa [{:.4g}, {:.4g}]",
+                                                        gr.pressure_stats.mpm, gr.pressure_stats.ci_lo,
+                                                        gr.pressure_stats.ci_hi)
+                                          : std::string());
+  }
+
+  // ---- outputs: CSV (tmp), HDF5 (tmp, commit), then the CSV rename ----
+  std::optional<TextOut> csv;
+  if (!o.csv.empty()) {
+    csv.emplace(o.csv);
+    auto& s = csv->os();
+    s << "time_s";
+    for (const auto& gr : groups) s << "," << gr.name << "_normal_force_N," << gr.name << "_max_pressure_Pa";
+    s << "\n";
+    for (size_t t = 0; t < nt; ++t) {
+      s << fmt::format("{:.9g}", time[t]);
+      for (const auto& gr : groups) s << fmt::format(",{:.9g},{:.9g}", gr.normal_force[t], gr.max_pressure[t]);
+      s << "\n";
+    }
+  }
+
+  Provenance prov = Provenance::make("loads", o.command_line);
+  prov.add_input(o.deckflow);
+  if (!o.motion.empty()) prov.add_input(o.motion);
+  prov.resolved_inputs = fmt::format(
+      "threshold_fraction = {}\nmin_peaks_for_fit = {}\nbootstrap = {}\nseed = {}\nci_level = {}\nduration_s = {}\n"
+      "rho = {}\ng = {}\nspeed_ms = {}\n",
+      o.peaks.threshold_fraction, o.peaks.min_peaks_for_fit, o.peaks.bootstrap, o.peaks.seed, o.peaks.ci_level,
+      o.peaks.duration_s, rho, g, v_ship);
+  h5::Writer w(o.out, "greenwater.loads", prov);
+  w.attr("/", "rho", rho);
+  w.attr("/", "g", g);
+  w.attr("/", "speed_ms", v_ship);
+  w.write("/time", time);
+  std::vector<std::string> names;
+  for (const auto& gr : groups) {
+    names.push_back(gr.name);
+    const std::string b = "/surfaces/" + gr.name;
+    w.write(b + "/normal_force", gr.normal_force);
+    w.write(b + "/force_vector", gr.force_vector.data(), {nt, 3});
+    w.write(b + "/max_pressure", gr.max_pressure);
+    w.write(b + "/max_pressure_panel", gr.max_panel);
+    write_stats(w, b + "/stats/normal_force", gr.force_stats, o.peaks.ci_level);
+    write_stats(w, b + "/stats/max_pressure", gr.pressure_stats, o.peaks.ci_level);
+    if (gr.have_split) {
+      const std::string a = b + "/at_max_pressure";
+      w.write_scalar(a + "/time", time[gr.i_max]);
+      const int32_t panel = gr.max_panel[gr.i_max];
+      w.write(a + "/panel", &panel, {});
+      w.write_scalar(a + "/pressure", gr.max_pressure[gr.i_max]);
+      w.write_scalar(a + "/submergence", gr.h);
+      w.write(a + "/acceleration", gr.accel.data(), {3});
+      w.write_scalar(a + "/hydrostatic", gr.split.hydrostatic);
+      w.write_scalar(a + "/inertial", gr.split.inertial);
+      w.write_scalar(a + "/hydrodynamic", gr.split.hydrodynamic);
+      w.write_scalar(a + "/v_dyn", gr.split.v_dyn);
+      if (v_ship > 0) w.write_scalar(a + "/v_dyn_over_v_ship", gr.split.v_ratio);
+    }
+  }
+  w.write("/surface_names", names);
+  w.commit();
+  if (csv) csv->commit();
+
+  if (o.report_units) {
+    const double atm = o.atm == "ssc423" ? units::atm_ssc423 : units::atm_standard;
+    std::printf("%-16s %12s %12s %8s %8s %12s %8s %10s %10s\n", "surface", "Fn_max[MN]", "Fz@max[MN]", "peaks",
+                "t[s]", "P_max[atm]", "peaks", "mht3[atm]", "mpm3h[atm]");
+    for (const auto& gr : groups) {
+      const auto& fs_ = gr.force_stats;
+      size_t it = size_t(std::max_element(gr.normal_force.begin(), gr.normal_force.end()) - gr.normal_force.begin());
+      std::printf("%-16s %12.3f %12.3f %8zu %8.1f %12.3f %8zu %10.3f %10s\n", gr.name.c_str(),
+                  fs_.maximum / units::mega, nt ? gr.force_vector[3 * it + 2] / units::mega : 0.0, fs_.peaks.size(),
+                  nt ? time[gr.i_max] : 0.0, gr.pressure_stats.maximum / atm, gr.pressure_stats.peaks.size(),
+                  gr.pressure_stats.mean_highest_third / atm,
+                  gr.pressure_stats.fitted ? fmt::format("{:.3f}", gr.pressure_stats.mpm / atm).c_str() : "-");
+    }
+    for (const auto& gr : groups) {
+      if (!gr.have_split) continue;
+      std::printf("%s at t = %.2f s: h = %.2f m, a_z = %.2f g, a_y = %.2f g; P = %.3f atm = %.2f hydrostatic + %.2f "
+                  "inertial + %.3f hydrodynamic; V_dyn = %.2f m/s%s\n",
+                  gr.name.c_str(), time[gr.i_max], gr.h, gr.accel.z() / g, gr.accel.y() / g,
+                  gr.max_pressure[gr.i_max] / atm, gr.split.hydrostatic / atm, gr.split.inertial / atm,
+                  gr.split.hydrodynamic / atm, gr.split.v_dyn,
+                  v_ship > 0 ? fmt::format(", V_dyn / V_ship = {:.2f}", gr.split.v_ratio).c_str() : "");
+    }
+  }
+  spdlog::info("wrote {}{}", o.out.string(), o.csv.empty() ? "" : " and " + o.csv.string());
+  return 0;
+}
+
+}  // namespace gw::loads
