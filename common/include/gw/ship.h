@@ -61,6 +61,34 @@ struct DeckModel {
   std::vector<Eigen::Vector2d> outline() const;
 };
 
+// Parametric hull form (gw/hull.h turns it into panel meshes). Body frame, metres. Below the
+// waterline the half-breadth is y = b(x) (1 - zeta^m(x))^(1/q), zeta = -z / T(x), with b(x) the
+// waterline half-breadth and T(x) the keel depth; above it the side flares from b(x) at z = 0
+// to the deck half-breadth at the deck edge. docs/hulls.md gives every formula.
+struct HullForm {
+  double lwl = 0, bwl = 0;     // waterline length and beam
+  double beam_max = 0;         // maximum (deck) beam
+  double draft = 0;            // hull draught at midships (keel), without the sonar dome
+  double bow_overhang = 0;     // stem head forward of the forward end of the waterline (FP)
+  // Waterplane: maximum beam at x = wp_x_max; parallel middle body over wp_parallel of each half;
+  // ends 1 - u^exp; the transom (aft end of the waterline) keeps transom_beam of the half-beam.
+  double wp_x_max = 0, wp_exp_fwd = 2, wp_exp_aft = 2, wp_parallel = 0, transom_beam = 0.5;
+  double transom_draft = 0.2;  // transom immersion / draft
+  double forefoot = 0.05;      // length of the rounded forefoot / lwl
+  double run = 0.3;            // length over which the keel rises to the transom / lwl
+  // Section exponents m at midships and at the ends (blended quadratically), q for all sections.
+  double sec_m_mid = 4, sec_m_fwd = 1.5, sec_m_aft = 2.5, sec_q = 2;
+  // Above water: deck half-breadth ends 1 - u^deck_exp_fwd forward of the maximum beam, falls to
+  // deck_transom x half-beam at the transom; flare profile exponent (1 = straight flare).
+  double deck_exp_fwd = 2, deck_transom = 0.85, flare_exp = 1.5;
+  // Sheer: deck-at-side height above the calm waterline (see gw::hull_deck_height).
+  double freeboard_mid = 0, bow_height = 0, sheer_start_x = 0;
+  double forecastle_length = 0, forecastle_height = 0;
+  // Bow sonar dome (half ellipsoid under the keel); dome_depth below the hull keel.
+  bool dome = false;
+  double dome_length = 0, dome_width = 0, dome_depth = 0, dome_x = 0;
+};
+
 struct Ship {
   std::string name;
   std::filesystem::path source;  // the TOML it came from
@@ -68,8 +96,13 @@ struct Ship {
   MassProperties mass;
   DeckModel deck;
   std::optional<std::filesystem::path> mesh_file;  // user hull (.gdf / .stl) instead of the parametric one
+  HullForm hull;             // the parametric form (also defines the deck plan and sheer)
   double rho = 1025.0;
   std::string resolved;  // echo of every input value used (gw::cfg::CaseFile::resolved)
 };
+
+// Reads data/ships/<name>.toml (schema: docs/hulls.md). Unknown keys, missing or out-of-range
+// values -> BadInput naming file:line, field and the expected range; a broken user mesh -> BadFile.
+Ship load_ship(const std::filesystem::path& path);
 
 }  // namespace gw
