@@ -12,3 +12,8 @@ endif()
 
 add_executable(motion main.cpp)
 target_link_libraries(motion PRIVATE gw_motion)
+# GCC 12 reports false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen's
+# complex LU is inlined (system header, not our code).
+if(GW_motion_SOURCES AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(gw_motion PRIVATE -Wno-maybe-uninitialized)
+endif()
