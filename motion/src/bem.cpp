@@ -287,7 +287,10 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
             M[m](i, j) = vd - (i == j ? 2.0 * pi : 0.0);
             S[m](i, j) = vs;
           } else {
-            M[m](i, j) = vs;  // lid: the source potential vanishes on the interior waterplane
+            // Lid row: rigid interior waterplane, d phi/dz (from below) = K phi + 4 pi sigma = 0.
+            // The interior problem (Dirichlet on the hull, Neumann on the lid) has no eigen-
+            // frequencies, so the irregular frequencies are gone; the exterior is unchanged.
+            M[m](i, j) = K * vs + (i == j ? 4.0 * pi : 0.0);
           }
         }
       }
