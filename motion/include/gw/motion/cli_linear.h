@@ -1,0 +1,28 @@
+// `motion linear`: motion.h5 for one study case from its RAOs (linear superposition).
+#pragma once
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "gw/motion/linear.h"
+#include "gw/stage.h"
+
+namespace gw::motion {
+
+struct LinearCli {
+  CLI::App* sub = nullptr;
+  std::string study = "data/study.toml";
+  std::string case_name;
+  std::string rao;
+  std::string out;
+};
+
+std::shared_ptr<LinearCli> add_linear_command(CLI::App& app);
+int run_linear(const LinearCli& c, const Provenance& prov);
+
+// The RAO table of one heading from a rao.h5 file (schema greenwater.rao); BadFile when the
+// heading is not in it.
+RaoTable load_rao_table(const std::string& path, double heading_rad);
+
+}  // namespace gw::motion

@@ -1,0 +1,92 @@
+#include "gw/motion/cli_linear.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "gw/errors.h"
+#include "gw/h5.h"
+#include "gw/ship.h"
+#include "gw/study.h"
+#include "gw/units.h"
+
+namespace gw::motion {
+
+std::shared_ptr<LinearCli> add_linear_command(CLI::App& app) {
+  auto c = std::make_shared<LinearCli>();
+  c->sub = app.add_subcommand("linear",
+                              "linear motions of one study case: RAOs x seeded irregular sea -> motion.h5");
+  c->sub->add_option("--study", c->study, "study file (cases, sea states, seeds)")->capture_default_str();
+  c->sub->add_option("--case", c->case_name, "case name, e.g. cg47_ss7_h150_u18")->required();
+  c->sub->add_option("--rao", c->rao, "rao.h5 of the case's ship at the case's speed")->required();
+  c->sub->add_option("--out", c->out, "motion.h5 to write")->required();
+  return c;
+}
+
+RaoTable load_rao_table(const std::string& path, double heading_rad) {
+  h5::Reader r(path, "greenwater.rao");
+  h5::Dims dh, dw, dre;
+  auto headings = r.read_f64("/heading", &dh, 1);
+  auto omega = r.read_f64("/omega", &dw, 1);
+  auto re = r.read_f64("/rao_re", &dre, 3);
+  auto im = r.read_f64("/rao_im");
+  if (dre != h5::Dims{dh[0], dw[0], 6})
+    throw BadFile(path, "/rao_re must be [n_heading, n_omega, 6]", "make -f Makefile.pipeline rao");
+  size_t ib = dh[0];
+  for (size_t i = 0; i < dh[0]; ++i)
+    if (std::abs(std::remainder(headings[i] - heading_rad, 2 * units::pi)) < 1e-6) ib = i;
+  if (ib == dh[0])
+    throw BadFile(path, fmt::format("no RAO at heading {} deg", units::rad_to_deg(heading_rad)),
+                  "make -f Makefile.pipeline rao");
+  RaoTable t;
+  t.heading_rad = heading_rad;
+  t.omega = omega;
+  const size_t nw = dw[0];
+  t.rao.resize(nw * 6);
+  for (size_t j = 0; j < nw * 6; ++j) t.rao[j] = cplx(re[ib * nw * 6 + j], im[ib * nw * 6 + j]);
+  if (r.has("/reference_point")) {
+    auto p = r.read_f64("/reference_point");
+    if (p.size() != 3) throw BadFile(path, "/reference_point must have 3 values");
+    t.reference_point = Eigen::Vector3d(p[0], p[1], p[2]);
+  }
+  return t;
+}
+
+int run_linear(const LinearCli& c, const Provenance& prov_in) {
+  Study study = load_study(c.study);
+  SeaStateTable seas = load_seastates(study.seastates_file);
+  const StudyCase* sc = nullptr;
+  auto cases = expand_study(study, seas);
+  for (const auto& k : cases)
+    if (k.name == c.case_name) sc = &k;
+  if (!sc) throw BadInput(c.study, "--case", "'" + c.case_name + "' is not a case of this study");
+  Ship ship = load_ship(sc->ship_file);
+  RaoTable rao = load_rao_table(c.rao, sc->heading_rad);
+  sea::Sea sea(sc->sea);
+  spdlog::info("case {}: {} in SS{} (Hs {:.2f} m, Tp {:.1f} s), {} kn, heading {} deg, {} components, seed {}",
+               sc->name, ship.name, sc->sea_state, sc->hs_m, sc->modal_period_s, sc->speed_kn, sc->heading_deg,
+               sea.components().size(), sc->seed);
+  LinearOptions o;
+  o.duration_s = sc->duration_s;
+  o.time_step_s = sc->time_step_s;
+  LinearReport rep;
+  MotionRecord m = linear_motion(sea, rao, ship.deck.edge_points, o, &rep);
+  m.ship = ship.name;
+  m.rho = ship.rho;
+  if (rep.variance_above_band > 1e-3)
+    spdlog::warn("{:.2f} % of the wave variance lies above the RAO table's frequencies and moves the ship not at all",
+                 100 * rep.variance_above_band);
+  if (!rep.disturbance_included)
+    spdlog::info("relative elevation: incident wave only (rao.h5 has no deck-edge disturbance)");
+  Provenance prov = prov_in;
+  for (const auto& p : {std::filesystem::path(c.study), study.seastates_file, sc->ship_file,
+                        std::filesystem::path(c.rao)})
+    prov.add_input(p);
+  prov.resolved_inputs = study.resolved + seas.resolved + ship.resolved;
+  write_motion(c.out, m, prov);
+  spdlog::info("wrote {} ({} times x {} deck-edge points)", c.out, m.n_time(), m.n_point());
+  return 0;
+}
+
+}  // namespace gw::motion
