@@ -8,3 +8,6 @@ target_link_libraries(gw_common PUBLIC Eigen3::Eigen ${HDF5_LIBRARIES} CLI11::CL
 
 add_executable(gw-schema-doc tools/schema_doc.cpp)
 target_link_libraries(gw-schema-doc PRIVATE gw_common)
+
+add_executable(gw-study tools/study_cases.cpp)
+target_link_libraries(gw-study PRIVATE gw_common)
