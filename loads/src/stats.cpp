@@ -57,7 +57,10 @@ double gpd_excess(const Gpd& g, double s) {
 
 double gpd_most_probable_max_excess(const Gpd& g, double n) {
   // Mode of N f F^(N-1): d/dy [ln f + (N-1) ln F] = 0 gives survival (1 + xi)/(N + xi).
-  if (n <= 1.0 || g.shape <= -1.0) return 0.0;
+  if (n <= 1.0) return 0.0;
+  // xi <= -1: the density does not fall towards the upper end point sigma/|xi|; the largest
+  // of N > 1 peaks is most probably there.
+  if (g.shape <= -1.0) return g.scale / -g.shape;
   return gpd_excess(g, (1.0 + g.shape) / (n + g.shape));
 }
 

@@ -76,6 +76,8 @@ TEST(Gpd, MostProbableMaximumClosedForms) {
     }
   EXPECT_NEAR(gpd_most_probable_max_excess(g, n), best, 0.002);
   EXPECT_EQ(gpd_most_probable_max_excess(g, 0.5), 0.0);
+  // Uniform excesses (xi = -1) on [0, sigma]: the largest of N is most probably sigma.
+  EXPECT_EQ(gpd_most_probable_max_excess({-1.0, 2.0}, 50.0), 2.0);
 }
 
 namespace {

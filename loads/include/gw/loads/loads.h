@@ -41,7 +41,7 @@ Gpd fit_gpd_pwm(std::vector<double> excesses);
 // Excess with survival probability s (0 < s <= 1).
 double gpd_excess(const Gpd& g, double survival);
 // Most probable (modal) largest of N independent GPD peaks: survival (1 + xi) / (N + xi),
-// exact for the GPD (0 when N <= 1, the threshold itself).
+// exact for the GPD with xi > -1 (the end point sigma/|xi| for xi <= -1; 0 when N <= 1).
 double gpd_most_probable_max_excess(const Gpd& g, double n_peaks);
 
 struct PeakStats {
