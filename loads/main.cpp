@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   s.app.add_option("--motion", motion,
                    "motion.h5 of the same run: submergence and accelerations for the §4.1 split");
   s.app.add_option("--out", out, "loads.h5 to write")->required();
+  double speed_kn = 0;
+  auto* sp = s.app.add_option("--speed-kn", speed_kn, "ship speed for V_dyn / V_ship (default: motion.h5's)");
   s.app.add_option("--csv", csv, "also write the time series as CSV (SI)");
   s.app.add_flag("--report-units", o.report_units, "print tables in MN and atm on stdout");
   s.app.add_option("--atm", o.atm, "atmosphere of the printed tables: ssc423 (1.01e5 Pa) or standard")
@@ -24,6 +26,7 @@ int main(int argc, char** argv) {
     o.motion = motion;
     o.out = out;
     o.csv = csv;
+    if (sp->count() > 0) o.speed_kn = speed_kn;
     o.command_line = s.command_line;
     return gw::loads::run(o);
   });

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 #include <optional>
+#include <utility>
 
 #include <Eigen/Geometry>
 #include <fmt/format.h>
@@ -41,47 +42,107 @@ void check_finite(const fs::path& f, const std::string& ds, const std::vector<do
     if (!std::isfinite(x)) throw BadFile(f.string(), ds + ": non-finite value", "make -f Makefile.pipeline deckflow");
 }
 
-// Submergence and rigid-body acceleration at a body point, from motion.h5.
-class Kinematics {
- public:
-  explicit Kinematics(MotionRecord m) : m_(std::move(m)) {}
-  double speed() const { return m_.speed_ms; }
-  double rho() const { return m_.rho; }
-  double g() const { return m_.g; }
-  // false when t is outside the motion record or it has no deck-edge points.
+// Submergence and acceleration at a body point, from motion.h5 or from the copies deckflow
+// puts in deckflow.h5. Rigid-body kinematics give the acceleration of the point itself; with
+// only deck-edge accelerations, the nearest deck-edge point's is used.
+struct Kinematics {
+  std::string source;
+  std::vector<double> time;
+  bool rigid = false;
+  std::vector<double> euler, acc, omega, alpha;  // [n_time*3]
+  size_t np = 0;
+  std::vector<double> edge_points;  // [np*3]
+  std::vector<double> rel_elev;     // [n_time*np]
+  std::vector<double> edge_acc;     // [n_time*np*3], body axes (used when !rigid)
+  double speed = 0, rho = units::rho_sea, g = units::g;
+
+  // false when t is outside the record.
   bool at(double t, const Eigen::Vector3d& r, double& h, Eigen::Vector3d& a) const {
-    const auto& T = m_.time;
-    if (T.empty() || t < T.front() - 1e-9 || t > T.back() + 1e-9 || m_.n_point() == 0) return false;
+    const auto& T = time;
+    if (T.empty() || np == 0 || t < T.front() - 1e-9 || t > T.back() + 1e-9) return false;
     size_t k = size_t(std::upper_bound(T.begin(), T.end(), t) - T.begin());
-    k = std::clamp<size_t>(k, 1, T.size() - 1) - 1;
-    const double w = T.size() > 1 ? std::clamp((t - T[k]) / (T[k + 1] - T[k]), 0.0, 1.0) : 0.0;
+    k = T.size() > 1 ? std::clamp<size_t>(k, 1, T.size() - 1) - 1 : 0;
     const size_t k1 = T.size() > 1 ? k + 1 : k;
-    auto v3 = [&](const std::vector<double>& v) {
-      Eigen::Vector3d p(v[3 * k], v[3 * k + 1], v[3 * k + 2]), q(v[3 * k1], v[3 * k1 + 1], v[3 * k1 + 2]);
+    const double w = k1 > k ? std::clamp((t - T[k]) / (T[k1] - T[k]), 0.0, 1.0) : 0.0;
+    auto lerp3 = [&](const std::vector<double>& v, size_t stride, size_t off) {
+      Eigen::Vector3d p(v[k * stride + off], v[k * stride + off + 1], v[k * stride + off + 2]);
+      Eigen::Vector3d q(v[k1 * stride + off], v[k1 * stride + off + 1], v[k1 * stride + off + 2]);
       return Eigen::Vector3d((1 - w) * p + w * q);
     };
-    const Eigen::Matrix3d R = euler_to_matrix(v3(m_.euler));
-    const Eigen::Vector3d om = v3(m_.omega), al = v3(m_.alpha);
-    a = R.transpose() * v3(m_.acceleration) + al.cross(r) + om.cross(om.cross(r));
-    // Nearest deck-edge point in the deck plane.
     size_t best = 0;
     double bd = INFINITY;
-    const size_t np = m_.n_point();
     for (size_t i = 0; i < np; ++i) {
-      double dx = m_.edge_points[3 * i] - r.x(), dy = m_.edge_points[3 * i + 1] - r.y();
-      double d = dx * dx + dy * dy;
-      if (d < bd) {
-        bd = d;
+      const double dx = edge_points[3 * i] - r.x(), dy = edge_points[3 * i + 1] - r.y();
+      if (dx * dx + dy * dy < bd) {
+        bd = dx * dx + dy * dy;
         best = i;
       }
     }
-    h = (1 - w) * m_.rel_elev[k * np + best] + w * m_.rel_elev[k1 * np + best];
+    h = (1 - w) * rel_elev[k * np + best] + w * rel_elev[k1 * np + best];
+    if (rigid) {
+      const Eigen::Matrix3d R = euler_to_matrix(lerp3(euler, 3, 0));
+      const Eigen::Vector3d om = lerp3(omega, 3, 0), al = lerp3(alpha, 3, 0);
+      a = R.transpose() * lerp3(acc, 3, 0) + al.cross(r) + om.cross(om.cross(r));
+    } else {
+      a = lerp3(edge_acc, 3 * np, 3 * best);
+    }
     return true;
   }
-
- private:
-  MotionRecord m_;
 };
+
+Kinematics from_motion(const fs::path& p) {
+  MotionRecord m = read_motion(p);
+  Kinematics k;
+  k.source = p.string();
+  k.time = m.time;
+  k.rigid = true;
+  k.euler = m.euler;
+  k.acc = m.acceleration;
+  k.omega = m.omega;
+  k.alpha = m.alpha;
+  k.np = m.n_point();
+  k.edge_points = m.edge_points;
+  k.rel_elev = m.rel_elev;
+  k.speed = m.speed_ms;
+  k.rho = m.rho;
+  k.g = m.g;
+  return k;
+}
+
+// The deck-edge and body copies deckflow may carry; nullopt when they are not there.
+std::optional<Kinematics> from_deckflow(const h5::Reader& in, const std::vector<double>& time) {
+  if (!in.has("/deck_edge/points") || !in.has("/deck_edge/relative_elevation")) return std::nullopt;
+  const bool rigid = in.has("/body/euler") && in.has("/body/acceleration") && in.has("/body/omega") &&
+                     in.has("/body/alpha");
+  if (!rigid && !in.has("/deck_edge/acceleration")) return std::nullopt;
+  Kinematics k;
+  k.source = in.path().string();
+  k.time = time;
+  h5::Dims pd;
+  k.edge_points = in.read_f64("/deck_edge/points", &pd, 2);
+  if (pd[1] != 3) throw BadFile(in.path().string(), "/deck_edge/points: expected [n_point, 3]");
+  k.np = pd[0];
+  const hsize_t nt = time.size(), np = k.np;
+  in.expect_dims("/deck_edge/relative_elevation", {nt, np});
+  k.rel_elev = in.read_f64("/deck_edge/relative_elevation");
+  k.rigid = rigid;
+  if (rigid) {
+    for (const char* ds : {"/body/euler", "/body/acceleration", "/body/omega", "/body/alpha"})
+      in.expect_dims(ds, {nt, 3});
+    k.euler = in.read_f64("/body/euler");
+    k.acc = in.read_f64("/body/acceleration");
+    k.omega = in.read_f64("/body/omega");
+    k.alpha = in.read_f64("/body/alpha");
+  } else {
+    in.expect_dims("/deck_edge/acceleration", {nt, np, 3});
+    k.edge_acc = in.read_f64("/deck_edge/acceleration");
+  }
+  if (in.has_attr("/", "rho")) k.rho = in.attr_f64("/", "rho");
+  if (in.has_attr("/", "g")) k.g = in.attr_f64("/", "g");
+  for (const auto* v : {&k.edge_points, &k.rel_elev, &k.euler, &k.acc, &k.omega, &k.alpha, &k.edge_acc})
+    check_finite(in.path(), "kinematics copied into deckflow.h5", *v);
+  return k;
+}
 
 // A text file that appears only on commit().
 class TextOut {
@@ -159,11 +220,14 @@ int run(const Options& o) {
     if (std::find(known.begin(), known.end(), p) == known.end())
       throw BadFile(f.string(), "/surfaces/" + p + ": not a surface group of the registry", rebuild);
 
-  std::optional<Kinematics> kin;
-  if (!o.motion.empty()) kin.emplace(read_motion(o.motion));
-  const double rho = kin ? kin->rho() : units::rho_sea;
-  const double g = kin ? kin->g() : units::g;
-  const double v_ship = kin ? kin->speed() : 0.0;
+  // Kinematics for the §4.1 split: an explicit motion.h5 first, else deckflow's copies.
+  std::optional<Kinematics> kin = o.motion.empty() ? from_deckflow(in, time) : from_motion(o.motion);
+  const double rho = kin ? kin->rho : units::rho_sea;
+  const double g = kin ? kin->g : units::g;
+  if (o.speed_kn && !(*o.speed_kn >= 0 && *o.speed_kn < 100))
+    throw BadInput("command line", "--speed-kn", "a ship speed in [0, 100) kn");
+  const double v_ship = o.speed_kn ? units::kn_to_ms(*o.speed_kn) : kin ? kin->speed : 0.0;
+  if (kin) spdlog::info("submergence and accelerations from {}", kin->source);
 
   std::vector<Group> groups;
   for (const auto& name : known) {

@@ -9,12 +9,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <sstream>
 
 #include "gw/h5.h"
 #include "gw/loads/loads.h"
 #include "gw/motion_file.h"
+#include "gw/schema.h"
 #include "gw/units.h"
+#include "deckflow_fixture.h"
 
 namespace fs = std::filesystem;
 using namespace gw;
@@ -57,7 +61,16 @@ constexpr size_t I_PEAK = 1234;
 
 // Bulwark (starboard, normal -y, 2 panels) and deck (normal +z, 3 panels). 25 wetting
 // events; panel 1 of the bulwark carries P_PEAK once.
-void write_deckflow(const fs::path& p, bool with_deck = true) {
+std::vector<std::string> written(const std::map<std::string, std::map<std::string, hsize_t>>& gs) {
+  std::vector<std::string> v = {"/time"};
+  for (const auto& [g, m] : gs)
+    for (const char* d : {"panel_area", "panel_center", "panel_normal", "pressure", "force"})
+      v.push_back("/surfaces/" + g + "/" + d);
+  return v;
+}
+
+void write_deckflow(const fs::path& p, bool with_deck = true,
+                    const std::function<void(h5::Writer&)>& extra = nullptr) {
   h5::Writer w(p, "greenwater.deckflow", Provenance::make("test", "test"));
   std::vector<double> t(NT);
   for (size_t i = 0; i < NT; ++i) t[i] = DT * double(i);
@@ -92,6 +105,10 @@ void write_deckflow(const fs::path& p, bool with_deck = true) {
   };
   group("bulwark_stbd", {0.5, 0.7}, {0, -1, 0, 0, -1, 0}, 1e5, true);
   if (with_deck) group("deck", {1.0, 2.0, 3.0}, {0, 0, 1, 0, 0, 1, 0, 0, 1}, 1e4, false);
+  std::map<std::string, std::map<std::string, hsize_t>> gs = {{"bulwark_stbd", {{"n_panel", 2}}}};
+  if (with_deck) gs["deck"] = {{"n_panel", 3}};
+  if (extra) extra(w);
+  gw::testing::fill_required(w, written(gs), {{"n_time", NT}}, gs);
   w.commit();
 }
 
@@ -199,6 +216,7 @@ TEST(LoadsStage, BadInput) {
     w.write("/surfaces/deck/panel_normal", c.data(), {2, 3});
     w.write("/surfaces/deck/pressure", p.data(), {2, 3});
     w.write("/surfaces/deck/force", p.data(), {2, 3});
+    gw::testing::fill_required(w, written({{"deck", {}}}), {{"n_time", 2}}, {{"deck", {{"n_panel", 2}}}});
     w.commit();
   }
   {
@@ -210,6 +228,7 @@ TEST(LoadsStage, BadInput) {
     w.write("/surfaces/deck/panel_normal", c.data(), {1, 3});
     w.write("/surfaces/deck/pressure", p.data(), {2, 1});
     w.write("/surfaces/deck/force", p.data(), {2, 1});
+    gw::testing::fill_required(w, written({{"deck", {}}}), {{"n_time", 2}}, {{"deck", {{"n_panel", 1}}}});
     w.commit();
   }
   write_deckflow(d / "good.h5", false);
@@ -242,4 +261,39 @@ TEST(LoadsStage, BadInput) {
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
     for (const char* f : {"loads.h5", "loads.h5.tmp", "l.csv", "l.csv.tmp"}) EXPECT_FALSE(fs::exists(d / f)) << f;
   }
+}
+
+TEST(LoadsStage, SplitFromDeckflowCopies) {
+  // deckflow copies the deck-edge relative elevation and the body kinematics from motion.h5;
+  // loads uses them when no --motion is given.
+  const auto& sch = schema::find("greenwater.deckflow");
+  for (const char* ds : {"/deck_edge/points", "/deck_edge/relative_elevation", "/body/euler", "/body/acceleration",
+                         "/body/omega", "/body/alpha"})
+    if (!schema::match(sch, ds)) GTEST_SKIP() << "deckflow schema has no " << ds << " yet";
+  auto d = tmpdir("copies");
+  write_deckflow(d / "deckflow.h5", true, [](h5::Writer& w) {
+    std::vector<double> pts = {61.0, -7.5, 6.0, 0.0, 8.0, 6.0}, rel(2 * NT), z(3 * NT, 0.0), acc(3 * NT, 0.0);
+    for (size_t i = 0; i < NT; ++i) {
+      rel[2 * i] = 4.5;
+      rel[2 * i + 1] = -1.0;
+      acc[3 * i + 1] = 1.25 * units::g;
+      acc[3 * i + 2] = 0.98 * units::g;
+    }
+    w.write("/deck_edge/points", pts.data(), {2, 3});
+    w.write("/deck_edge/relative_elevation", rel.data(), {NT, 2});
+    w.write("/body/euler", z.data(), {NT, 3});
+    w.write("/body/acceleration", acc.data(), {NT, 3});
+    w.write("/body/omega", z.data(), {NT, 3});
+    w.write("/body/alpha", z.data(), {NT, 3});
+  });
+  auto r = run("--deckflow " + (d / "deckflow.h5").string() + " --speed-kn 18 -q --out " + (d / "loads.h5").string(),
+               d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  h5::Reader in(d / "loads.h5", "greenwater.loads");
+  const std::string a = "/surfaces/bulwark_stbd/at_max_pressure/";
+  const double atm = units::atm_ssc423;
+  // SSC-423 §4.1: 14.443 atm hydrodynamic, 53.35 m/s, 5.76.
+  EXPECT_NEAR(in.read_scalar(a + "hydrodynamic") / atm, 14.443, 0.0005);
+  EXPECT_NEAR(in.read_scalar(a + "v_dyn"), 53.35, 0.005);
+  EXPECT_NEAR(in.read_scalar(a + "v_dyn_over_v_ship"), 5.76, 0.005);
 }

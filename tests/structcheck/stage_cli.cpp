@@ -11,6 +11,7 @@
 #include <string>
 
 #include "gw/h5.h"
+#include "gw/motion_file.h"
 #include "gw/stage.h"
 
 namespace fs = std::filesystem;
@@ -173,16 +174,11 @@ TEST(StructcheckCli, BadLoadsFile) {
   write_loads(d / "deck_only.h5", "deck");
   std::ofstream(d / "corrupt.h5") << "this is not an HDF5 file";
   {
-    // A committed file of another schema (deckflow).
-    gw::h5::Writer w(d / "wrong_schema.h5", "greenwater.deckflow", gw::Provenance::make("test", "test"));
-    std::vector<double> one = {1.0}, three = {0, 0, 1};
-    w.write("/time", one);
-    w.write("/surfaces/deck/panel_area", one);
-    w.write("/surfaces/deck/panel_center", three.data(), {1, 3});
-    w.write("/surfaces/deck/panel_normal", three.data(), {1, 3});
-    w.write("/surfaces/deck/pressure", one.data(), {1, 1});
-    w.write("/surfaces/deck/force", one.data(), {1, 1});
-    w.commit();
+    // A valid file of another schema (motion).
+    gw::MotionRecord m;
+    m.resize(2, 1);
+    m.time = {0.0, 1.0};
+    gw::write_motion(d / "wrong_schema.h5", m, gw::Provenance::make("test", "test"));
   }
   // Truncated HDF5: the first half of a valid file.
   write_loads(d / "full.h5", "bulwark_stbd");
@@ -200,7 +196,7 @@ TEST(StructcheckCli, BadLoadsFile) {
   } cases[] = {
       {"deck_only.h5", 3, "surfaces/bulwark_stbd"},
       {"corrupt.h5", 4, "not an HDF5 file"},
-      {"wrong_schema.h5", 4, "greenwater.deckflow"},
+      {"wrong_schema.h5", 4, "greenwater.motion"},
       {"truncated.h5", 4, "truncated.h5"},
       {"missing.h5", 4, "no such file"},
   };

@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -73,7 +74,8 @@ PressureSplit split_pressure(double p, double h, double a_y, double a_z, double 
 
 struct Options {
   std::filesystem::path deckflow;
-  std::filesystem::path motion;  // optional: submergence and accelerations when deckflow.h5 lacks them
+  std::filesystem::path motion;  // optional: submergence and accelerations (else deckflow.h5's copies, if any)
+  std::optional<double> speed_kn;  // ship speed for V_dyn / V_ship (else motion.h5's)
   std::filesystem::path out;
   std::filesystem::path csv;     // optional time-series CSV (SI)
   bool report_units = false;     // print tables in MN and atm on stdout
