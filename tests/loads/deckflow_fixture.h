@@ -3,6 +3,7 @@
 // dataset with zeros of a consistent shape, so the synthetic files stay valid whatever the
 // deckflow schema adds.
 #pragma once
+#include <cctype>
 #include <map>
 #include <string>
 #include <vector>
