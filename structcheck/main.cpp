@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   s.app.add_option("--section", section, "section file (data/structure/*.toml)")->required();
   auto* popt = s.app.add_option("--pressure-pa", p, "direct mode: uniform gauge pressure, Pa");
   s.app.add_option("--csv", csv, "direct mode: also write the lines as CSV with a header row");
+  s.app.add_flag("--report-units", o.report_units, "direct mode: also print a Table 7 style line (MPa, MN-m)");
   s.app.add_option("--loads", loads, "loads mode: loads.h5 to check");
   s.app.add_option("--surface", o.surface, "loads mode: surface group (default: the section file's)");
   s.app.add_option("--out", out, "loads mode: structcheck.h5 to write");

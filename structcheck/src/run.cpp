@@ -9,6 +9,7 @@
 #include "gw/h5.h"
 #include "gw/schema.h"
 #include "gw/structcheck/structcheck.h"
+#include "gw/units.h"
 
 namespace gw::structcheck {
 
@@ -84,6 +85,18 @@ int run_direct(const Options& o, const Section& s) {
   for (const auto& r : res) csv += csv_row(r) + "\n";
   if (!o.csv.empty()) write_text_atomically(o.csv, csv);
   for (const auto& r : res) std::printf("%s\n", format_line(r).c_str());
+  if (o.report_units) {
+    // SSC-423 Table 7 layout: P, plate stress, then per stiffener M, sigma at y_f and y_p.
+    std::string line = fmt::format("table7: P = {:.3f} MPa", p / units::mega);
+    for (const auto& r : res) {
+      if (r.kind == Kind::plate)
+        line += fmt::format("; {} sigma = {:.0f} MPa", r.member, r.stress / units::mega);
+      else
+        line += fmt::format("; {} M = {:.3f} MN-m, sigma(y_f) = {:.0f} MPa, sigma(y_p) = {:.0f} MPa", r.member,
+                            r.moment / units::mega, r.stress_flange / units::mega, r.stress_plate / units::mega);
+    }
+    std::printf("%s\n", line.c_str());
+  }
   log_design(s, p);
   return 0;
 }
@@ -201,6 +214,7 @@ int run(const Options& o) {
   if (direct == loads) throw BadInput("command line", "--pressure-pa/--loads", "exactly one of the two");
   if (direct && !o.out.empty()) throw BadInput("command line", "--out", "only with --loads (direct mode prints)");
   if (loads && !o.csv.empty()) throw BadInput("command line", "--csv", "only with --pressure-pa");
+  if (loads && o.report_units) throw BadInput("command line", "--report-units", "only with --pressure-pa");
   Section s = load_section(o.section);
   spdlog::debug("{}", s.resolved);
   return direct ? run_direct(o, s) : run_loads(o, s);

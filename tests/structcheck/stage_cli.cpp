@@ -113,6 +113,14 @@ TEST(StructcheckCli, DirectModePrintsOneLinePerMemberAndCsv) {
   EXPECT_EQ(header.rfind("member,kind,pressure_pa,stress_pa,moment_nm", 0), 0u);
   EXPECT_EQ(l1.rfind("plate,plate,421000,", 0), 0u);
   EXPECT_EQ(l2.rfind("stiffener,stiffener,421000,", 0), 0u);
+  // Table 7 layout on request: SSC-423's 150/18 row (1.576 MPa) -> 2183 / 0.103 / 947 / 275.
+  auto t = run("--section " + src + "/data/structure/cg47_bulwark.toml --pressure-pa 1.576e6 -q --report-units", d);
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_EQ(lines(t.out), 3);
+  EXPECT_NE(t.out.find("table7: P = 1.576 MPa; plate sigma = 2188 MPa; stiffener M = 0.103 MN-m, sigma(y_f) = 948 MPa, "
+                       "sigma(y_p) = 275 MPa"),
+            std::string::npos)
+      << t.out;
 }
 
 TEST(StructcheckCli, LoadsModeWritesFile) {

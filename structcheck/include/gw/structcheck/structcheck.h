@@ -97,6 +97,7 @@ struct Options {
   std::filesystem::path section;
   std::optional<double> pressure_pa;   // direct mode
   std::filesystem::path csv;           // direct mode, optional
+  bool report_units = false;           // direct mode: also a Table 7 style line (MPa, MN m)
   std::filesystem::path loads;         // loads mode
   std::filesystem::path out;           // loads mode
   std::string surface;                 // loads mode; overrides the section's
