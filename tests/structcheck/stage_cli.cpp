@@ -11,6 +11,7 @@
 #include <string>
 
 #include "gw/h5.h"
+#include "gw/motion_file.h"
 #include "gw/stage.h"
 
 namespace fs = std::filesystem;
@@ -112,6 +113,14 @@ TEST(StructcheckCli, DirectModePrintsOneLinePerMemberAndCsv) {
   EXPECT_EQ(header.rfind("member,kind,pressure_pa,stress_pa,moment_nm", 0), 0u);
   EXPECT_EQ(l1.rfind("plate,plate,421000,", 0), 0u);
   EXPECT_EQ(l2.rfind("stiffener,stiffener,421000,", 0), 0u);
+  // Table 7 layout on request: SSC-423's 150/18 row (1.576 MPa) -> 2183 / 0.103 / 947 / 275.
+  auto t = run("--section " + src + "/data/structure/cg47_bulwark.toml --pressure-pa 1.576e6 -q --report-units", d);
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_EQ(lines(t.out), 3);
+  EXPECT_NE(t.out.find("table7: P = 1.576 MPa; plate sigma = 2188 MPa; stiffener M = 0.103 MN-m, sigma(y_f) = 948 MPa, "
+                       "sigma(y_p) = 275 MPa"),
+            std::string::npos)
+      << t.out;
 }
 
 TEST(StructcheckCli, LoadsModeWritesFile) {
@@ -173,16 +182,11 @@ TEST(StructcheckCli, BadLoadsFile) {
   write_loads(d / "deck_only.h5", "deck");
   std::ofstream(d / "corrupt.h5") << "this is not an HDF5 file";
   {
-    // A committed file of another schema (deckflow).
-    gw::h5::Writer w(d / "wrong_schema.h5", "greenwater.deckflow", gw::Provenance::make("test", "test"));
-    std::vector<double> one = {1.0}, three = {0, 0, 1};
-    w.write("/time", one);
-    w.write("/surfaces/deck/panel_area", one);
-    w.write("/surfaces/deck/panel_center", three.data(), {1, 3});
-    w.write("/surfaces/deck/panel_normal", three.data(), {1, 3});
-    w.write("/surfaces/deck/pressure", one.data(), {1, 1});
-    w.write("/surfaces/deck/force", one.data(), {1, 1});
-    w.commit();
+    // A valid file of another schema (motion).
+    gw::MotionRecord m;
+    m.resize(2, 1);
+    m.time = {0.0, 1.0};
+    gw::write_motion(d / "wrong_schema.h5", m, gw::Provenance::make("test", "test"));
   }
   // Truncated HDF5: the first half of a valid file.
   write_loads(d / "full.h5", "bulwark_stbd");
@@ -200,7 +204,7 @@ TEST(StructcheckCli, BadLoadsFile) {
   } cases[] = {
       {"deck_only.h5", 3, "surfaces/bulwark_stbd"},
       {"corrupt.h5", 4, "not an HDF5 file"},
-      {"wrong_schema.h5", 4, "greenwater.deckflow"},
+      {"wrong_schema.h5", 4, "greenwater.motion"},
       {"truncated.h5", 4, "truncated.h5"},
       {"missing.h5", 4, "no such file"},
   };
