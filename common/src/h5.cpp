@@ -375,8 +375,13 @@ std::vector<std::string> Reader::read_strings(const std::string& path) const {
   Handle ds(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), H5Dclose);
   Handle space(H5Dget_space(ds.get()), H5Sclose);
   hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  Handle ftype(H5Dget_type(ds.get()), H5Tclose);
+  if (H5Tget_class(ftype.get()) != H5T_STRING || H5Tis_variable_str(ftype.get()) <= 0)
+    throw BadFile(path_.string(), "dataset " + path + " is not a variable-length string dataset", schema_->make_target);
   Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(type.get(), H5T_VARIABLE);
+  // The memory type must carry the file's character set: HDF5 does not convert ASCII <-> UTF-8.
+  H5Tset_cset(type.get(), H5Tget_cset(ftype.get()));
   std::vector<char*> ptrs(static_cast<size_t>(n), nullptr);
   if (n > 0 && H5Dread(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0)
     throw BadFile(path_.string(), "cannot read string dataset " + path, schema_->make_target);
@@ -423,6 +428,7 @@ std::string Reader::attr_string(const std::string& object, const std::string& na
     char* p = nullptr;
     Handle mt(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(mt.get(), H5T_VARIABLE);
+    H5Tset_cset(mt.get(), H5Tget_cset(ftype.get()));
     H5Aread(a.get(), mt.get(), &p);
     std::string s = p ? p : "";
     H5free_memory(p);

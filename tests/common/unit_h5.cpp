@@ -130,3 +130,40 @@ TEST(H5, SchemaPathWildcards) {
   EXPECT_FALSE(gw::schema::path_matches("/surfaces/{group}/pressure", "/surfaces/deck/x/pressure"));
   EXPECT_FALSE(gw::schema::path_matches("/surfaces/{group}/pressure", "/surfaces//pressure"));
 }
+
+TEST(H5, StringDatasetsRoundTrip) {
+  // A loads-schema header plus one UTF-8 string dataset, written through the C API the way
+  // Writer does, read back with Reader (character sets must match for HDF5 to read).
+  fs::path f = tmpdir() / "strings.h5";
+  {
+    hid_t file = H5Fcreate(f.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    hid_t st = H5Tcopy(H5T_C_S1);
+    H5Tset_size(st, H5T_VARIABLE);
+    H5Tset_cset(st, H5T_CSET_UTF8);
+    hid_t scalar = H5Screate(H5S_SCALAR);
+    const char* name = "greenwater.loads";
+    hid_t a = H5Acreate2(file, "schema", st, scalar, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, st, &name);
+    H5Aclose(a);
+    int64_t v = gw::schema::find("greenwater.loads").version;
+    a = H5Acreate2(file, "schema_version", H5T_NATIVE_INT64, scalar, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, H5T_NATIVE_INT64, &v);
+    H5Aclose(a);
+    const char* names[2] = {"deck", "bulwark_pört"};
+    hsize_t n = 2;
+    hid_t sp = H5Screate_simple(1, &n, nullptr);
+    hid_t ds = H5Dcreate2(file, "/surface_names", st, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(ds, st, H5S_ALL, H5S_ALL, H5P_DEFAULT, names);
+    H5Dclose(ds);
+    H5Sclose(sp);
+    H5Sclose(scalar);
+    H5Tclose(st);
+    H5Fclose(file);
+  }
+  gw::h5::Reader r(f, "greenwater.loads");
+  auto v = r.read_strings("/surface_names");
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[0], "deck");
+  EXPECT_EQ(v[1], "bulwark_pört");
+  EXPECT_EQ(r.attr_string("/", "schema"), "greenwater.loads");
+}
