@@ -1,11 +1,18 @@
-// motion: thin executable over the gw_motion library.
+// motion: thin executable over the gw_motion library; one CLI11 sub-command per stage task.
+#include <functional>
+
 #include "gw/errors.h"
+#include "gw/motion/cli.h"
 #include "gw/stage.h"
 
 int main(int argc, char** argv) {
   gw::StageApp s("motion", "greenwater motion stage");
-  s.app.require_subcommand(0);
+  std::function<int()> action;
+  gw::motion::cli::add_hydro(s, action);
+  gw::motion::cli::add_rao(s, action);
+  s.app.require_subcommand(1);
   return gw::run_stage(s, argc, argv, [&]() -> int {
-    throw gw::Error(gw::Exit::usage, "nothing to do (see motion --help)");
+    if (!action) throw gw::Error(gw::Exit::usage, "nothing to do (see motion --help)");
+    return action();
   });
 }

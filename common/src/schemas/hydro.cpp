@@ -18,6 +18,42 @@ FileSchema hydro_schema() {
       {"/added_mass_inf", "f64", "[6, 6]", "kg, kg m, kg m^2", "body", "infinite-frequency added mass"},
       {"/excitation_re", "f64", "[n_heading, n_omega, 6]", "N/m, N m/m", "body", "real part of the excitation per metre of wave amplitude"},
       {"/excitation_im", "f64", "[n_heading, n_omega, 6]", "N/m, N m/m", "body", "imaginary part of the excitation"},
+      {"/froude_krylov_re", "f64", "[n_heading, n_omega, 6]", "N/m, N m/m", "body",
+       "real part of the Froude-Krylov (incident-pressure) part of the excitation"},
+      {"/froude_krylov_im", "f64", "[n_heading, n_omega, 6]", "N/m, N m/m", "body", "imaginary part of the Froude-Krylov part"},
+      {"/haskind_re", "f64", "[n_heading, n_omega, 6]", "N/m, N m/m", "body",
+       "real part of the excitation from the radiation potentials (Haskind relation), a check on /excitation_re"},
+      {"/haskind_im", "f64", "[n_heading, n_omega, 6]", "N/m, N m/m", "body", "imaginary part of the Haskind excitation"},
+      {"/reference_point", "f64", "[3]", "m", "body", "point about which moments, rotations and A, B, C, M are taken"},
+      {"/hydrostatics/stiffness", "f64", "[6, 6]", "N/m, N, N m", "body",
+       "hydrostatic and gravity restoring matrix C about the reference point (WAMIT's expressions, including -m g z_G)"},
+      {"/hydrostatics/volume", "f64", "scalar", "m^3", "none", "displaced volume from the panels"},
+      {"/hydrostatics/centre_of_buoyancy", "f64", "[3]", "m", "body", "centre of buoyancy"},
+      {"/hydrostatics/waterplane_area", "f64", "scalar", "m^2", "none", "waterplane area"},
+      {"/hydrostatics/wetted_area", "f64", "scalar", "m^2", "none", "wetted surface area of the panels"},
+      {"/mass/mass_matrix", "f64", "[6, 6]", "kg, kg m, kg m^2", "body", "rigid-body mass matrix about the reference point"},
+      {"/mass/cog", "f64", "[3]", "m", "body", "centre of gravity"},
+      {"/mass/gyration", "f64", "[3]", "m", "body", "radii of gyration kxx, kyy, kzz about the CoG"},
+      {"/mass/mass", "f64", "scalar", "kg", "none", "body mass"},
+      {"/mesh/n_panels", "i32", "[1]", "1", "none", "wetted panels of the whole body"},
+      {"/mesh/n_lid_panels", "i32", "[1]", "1", "none", "interior waterplane (lid) panels of the whole body, 0 without lid"},
+      {"/mesh/symmetric", "i32", "[1]", "1", "none", "1 if the y = 0 symmetry plane was used (half the unknowns)"},
+  };
+  s.attributes = {
+      {"/", "rho", "f64", "kg/m^3", "water density"},
+      {"/", "g", "f64", "m/s^2", "gravity"},
+      {"/", "mesh", "str", "-", "mesh source (file or generator)"},
+      {"/", "time_convention", "str", "-", "\"exp(+i omega t)\": a quantity is Re{X exp(i omega t)}"},
+  };
+  s.notes = {
+      "Time convention e^{+i omega t}: the physical excitation is Re{(excitation_re + i excitation_im) a e^{i omega t}} "
+      "for an incident wave of elevation Re{a e^{i(omega t - k (x cos beta + y sin beta))}}, i.e. phases are "
+      "relative to the incident crest at the body-frame origin.",
+      "Equation of motion: [-omega^2 (M + A) + i omega B + C] xi = X a, with xi = (surge, sway, heave, roll, pitch, "
+      "yaw) of the reference point, rotations in rad (positive right-handed about body x, y, z).",
+      "Deep water; constant-strength source panels; irregular frequencies removed by a rigid interior waterplane lid "
+      "(see docs/hydro.md).",
+      "Index order [.., i, j] of 6 x 6 matrices: row i = force/moment DOF, column j = motion DOF.",
   };
   return s;
 }

@@ -12,10 +12,25 @@ FileSchema rao_schema() {
   s.description = "Linear frequency-domain motion RAOs at forward speed.";
   s.datasets = {
       {"/omega", "f64", "[n_omega]", "rad/s", "none", "wave frequency"},
-      {"/omega_e", "f64", "[n_heading, n_omega]", "rad/s", "none", "encounter frequency"},
+      {"/omega_e", "f64", "[n_heading, n_omega]", "rad/s", "none", "encounter frequency omega - k U cos(beta)"},
       {"/heading", "f64", "[n_heading]", "rad", "body", "wave headings"},
-      {"/rao_re", "f64", "[n_heading, n_omega, 6]", "m/m, rad/m", "body", "real part of the RAO"},
+      {"/rao_re", "f64", "[n_heading, n_omega, 6]", "m/m, rad/m", "body",
+       "real part of the RAO (NaN where omega_e is outside the frequencies of hydro.h5)"},
       {"/rao_im", "f64", "[n_heading, n_omega, 6]", "m/m, rad/m", "body", "imaginary part of the RAO"},
+      {"/reference_point", "f64", "[3]", "m", "body", "point whose translations the RAO gives (the CoG by default)"},
+      {"/roll_damping_added", "f64", "[n_heading, n_omega]", "kg m^2/s", "body",
+       "linearised viscous roll damping added to B44"},
+  };
+  s.attributes = {
+      {"/", "speed_ms", "f64", "m/s", "forward speed U"},
+      {"/", "roll_damping_ratio", "f64", "1", "viscous roll damping as a fraction of critical"},
+      {"/", "time_convention", "str", "-", "\"exp(+i omega_e t)\"; phase relative to the incident crest at the body origin"},
+  };
+  s.notes = {
+      "Motion amplitude = (rao_re + i rao_im) x wave amplitude, time dependence e^{+i omega_e t}, phase relative to the "
+      "incident wave crest at the body-frame origin; rotations in rad per metre of wave amplitude.",
+      "Radiation coefficients at omega_e with Salvesen-Tuck-Faltinsen speed terms; excitation from the zero-speed "
+      "solution at the wave frequency (docs/hydro.md).",
   };
   return s;
 }

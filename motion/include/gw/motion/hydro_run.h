@@ -1,0 +1,37 @@
+// `motion hydro`: panel solution of one rigid body written to hydro.h5 (and WAMIT .1/.3).
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "gw/mesh.h"
+#include "gw/motion/bem.h"
+#include "gw/ship.h"
+#include "gw/stage.h"
+
+namespace gw::motion {
+
+struct HydroRun {
+  gw::Mesh mesh;                 // wetted surface (or a closed hull: clipped at z = 0)
+  gw::MassProperties mass;       // mass 0: free-floating, m = rho V
+  BemOptions bem;
+  std::filesystem::path out;     // hydro.h5
+  std::string wamit_prefix;      // empty: no WAMIT export
+};
+
+// Mass matrix about ref (m, CoG, radii of gyration about the CoG).
+Mat6 mass_matrix(const gw::MassProperties& m, const Eigen::Vector3d& ref);
+// Hydrostatic + gravity restoring matrix about ref.
+Mat6 restoring(const Hydrostatics& hs, const gw::MassProperties& m, double g, const Eigen::Vector3d& ref);
+
+// Solves, writes out (tmp + rename) and the WAMIT files; returns the result.
+BemResult run_hydro(const HydroRun& run, const gw::Provenance& prov);
+
+// WAMIT .1 (added mass, damping) and .3 (excitation) files, nondimensionalised with
+// length scale ulen as in the WAMIT v7 manual §4.2 (rho and g of the run).
+void write_wamit(const std::string& prefix, const BemResult& r, double rho, double g, double ulen);
+
+// Parses "a,b,c" into numbers (BadInput naming `field` on failure).
+std::vector<double> parse_list(const std::string& text, const std::string& field);
+
+}  // namespace gw::motion

@@ -1,0 +1,122 @@
+// `motion hydro`: command-line set-up.
+#include <cmath>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "gw/errors.h"
+#include "gw/motion/bodies.h"
+#include "gw/motion/cli.h"
+#include "gw/motion/hydro_run.h"
+#include "gw/units.h"
+#if __has_include("gw/mesh_io.h")
+#include "gw/mesh_io.h"
+#define GW_HAVE_MESH_IO 1
+#endif
+
+namespace gw::motion::cli {
+
+namespace {
+struct HydroArgs {
+  std::string mesh, body, out, wamit, cog = "0,0,0", gyration = "0,0,0", ref = "0,0,0", headings = "180";
+  double mass = 0, rho = gw::units::rho_sea, omega_min = 0, omega_max = 0, lid_size = 2.0;
+  int n_omega = 0, threads = 0;
+  bool no_lid = false, no_symmetry = false;
+};
+
+Eigen::Vector3d vec3(const std::string& s, const std::string& field) {
+  auto v = parse_list(s, field);
+  if (v.size() != 3) throw gw::BadInput("command line", field, fmt::format("three numbers X,Y,Z (got '{}')", s));
+  return {v[0], v[1], v[2]};
+}
+
+// --body hemisphere:R:NT:NP | box:L:B:T:SIZE (analytic test bodies)
+gw::Mesh builtin_body(const std::string& spec) {
+  auto colon = spec.find(':');
+  std::string kind = spec.substr(0, colon);
+  std::vector<double> p;
+  if (colon != std::string::npos) {
+    std::string rest = spec.substr(colon + 1);
+    for (auto& c : rest)
+      if (c == ':') c = ',';
+    p = parse_list(rest, "body");
+  }
+  if (kind == "hemisphere" && p.size() == 3 && p[0] > 0 && p[1] >= 1 && p[2] >= 1)
+    return bodies::hemisphere(p[0], static_cast<int>(p[1]), static_cast<int>(p[2]), true);
+  if (kind == "box" && p.size() == 4 && p[0] > 0 && p[1] > 0 && p[2] > 0 && p[3] > 0)
+    return bodies::box(p[0], p[1], p[2], p[3]);
+  throw gw::BadInput("command line", "body", "hemisphere:RADIUS:N_THETA:N_PHI_HALF or box:L:B:T:PANEL_SIZE");
+}
+}  // namespace
+
+void add_hydro(gw::StageApp& s, std::function<int()>& action) {
+  auto a = std::make_shared<HydroArgs>();
+  CLI::App* c = s.app.add_subcommand("hydro", "zero-speed radiation/diffraction panel solution -> hydro.h5");
+  auto* src = c->add_option_group("body");
+  src->add_option("--mesh", a->mesh, "wetted-surface (or closed hull) mesh, .gdf or .stl, body frame");
+  src->add_option("--body", a->body, "analytic body: hemisphere:R:NT:NP or box:L:B:T:SIZE");
+  src->require_option(1);
+  c->add_option("--mass", a->mass, "body mass in kg (0: rho x displaced volume)");
+  c->add_option("--cog", a->cog, "centre of gravity X,Y,Z in m (body frame)");
+  c->add_option("--gyration", a->gyration, "radii of gyration KXX,KYY,KZZ about the CoG in m");
+  c->add_option("--rho", a->rho, "water density kg/m^3");
+  c->add_option("--omega-min", a->omega_min, "lowest frequency rad/s")->required();
+  c->add_option("--omega-max", a->omega_max, "highest frequency rad/s")->required();
+  c->add_option("--n-omega", a->n_omega, "number of equally spaced frequencies")->required();
+  c->add_option("--headings-deg", a->headings, "wave headings in degrees, comma-separated (180 = head seas)");
+  c->add_option("--ref", a->ref, "reference point X,Y,Z in m for moments and rotations");
+  c->add_option("--out", a->out, "output hydro.h5")->required();
+  c->add_option("--wamit-out", a->wamit, "also write PREFIX.1 and PREFIX.3 (WAMIT format)");
+  c->add_flag("--no-lid", a->no_lid, "no irregular-frequency removal");
+  c->add_flag("--no-symmetry", a->no_symmetry, "do not use the y = 0 symmetry plane");
+  c->add_option("--lid-size", a->lid_size, "lid panel size / median waterline panel length");
+  c->add_option("--threads", a->threads, "OpenMP threads over frequencies (0: default)");
+  c->callback([a, &s, &action]() {
+    action = [a, &s]() -> int {
+      HydroRun run;
+      auto prov = s.provenance();
+      if (!a->body.empty()) {
+        run.mesh = builtin_body(a->body);
+      } else {
+#ifdef GW_HAVE_MESH_IO
+        run.mesh = gw::read_mesh(a->mesh);
+        prov.add_input(a->mesh);
+#else
+        throw gw::BadInput("command line", "mesh", "mesh readers are not in this build (use --body)");
+#endif
+      }
+      if (!(a->rho > 0)) throw gw::BadInput("command line", "rho", "a density > 0 kg/m^3");
+      if (a->n_omega < 1) throw gw::BadInput("command line", "n-omega", "at least 1 frequency");
+      if (!(a->omega_min > 0)) throw gw::BadInput("command line", "omega-min", "a frequency > 0 rad/s");
+      if (!(a->omega_max >= a->omega_min))
+        throw gw::BadInput("command line", "omega-max", "a frequency >= omega-min");
+      if (a->n_omega > 1 && !(a->omega_max > a->omega_min))
+        throw gw::BadInput("command line", "omega-max", "> omega-min when n-omega > 1");
+      for (int k = 0; k < a->n_omega; ++k)
+        run.bem.omega.push_back(a->n_omega == 1 ? a->omega_min
+                                                : a->omega_min + (a->omega_max - a->omega_min) * k / (a->n_omega - 1));
+      for (double d : parse_list(a->headings, "headings-deg")) run.bem.heading.push_back(gw::units::deg_to_rad(d));
+      run.bem.rho = a->rho;
+      run.bem.g = gw::units::g;
+      run.bem.lid = !a->no_lid;
+      run.bem.use_symmetry = !a->no_symmetry;
+      run.bem.lid_size = a->lid_size;
+      run.bem.threads = a->threads;
+      run.bem.ref = vec3(a->ref, "ref");
+      run.mass.mass_kg = a->mass;
+      run.mass.cog = vec3(a->cog, "cog");
+      run.mass.gyration = vec3(a->gyration, "gyration");
+      run.out = a->out;
+      run.wamit_prefix = a->wamit;
+      prov.resolved_inputs = fmt::format(
+          "rho = {}\nmass_kg = {}\ncog_m = [{}]\ngyration_m = [{}]\nomega_min = {}\nomega_max = {}\nn_omega = {}\n"
+          "headings_deg = [{}]\nlid = {}\nsymmetry = {}\nlid_size = {}\nref_m = [{}]\n",
+          a->rho, a->mass, a->cog, a->gyration, a->omega_min, a->omega_max, a->n_omega, a->headings, !a->no_lid,
+          !a->no_symmetry, a->lid_size, a->ref);
+      run_hydro(run, prov);
+      return 0;
+    };
+  });
+}
+
+}  // namespace gw::motion::cli

@@ -1,0 +1,175 @@
+#include "gw/motion/hydro_run.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "gw/errors.h"
+#include "gw/h5.h"
+
+namespace gw::motion {
+
+std::vector<double> parse_list(const std::string& text, const std::string& field) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      size_t pos = 0;
+      double x = std::stod(item, &pos);
+      if (pos != item.size() && item.find_first_not_of(" \t", pos) != std::string::npos) throw std::invalid_argument("");
+      v.push_back(x);
+    } catch (const std::exception&) {
+      throw gw::BadInput("command line", field, fmt::format("comma-separated numbers (got '{}')", text));
+    }
+  }
+  if (v.empty()) throw gw::BadInput("command line", field, "at least one number");
+  return v;
+}
+
+static Eigen::Matrix3d skew(const Eigen::Vector3d& r) {
+  Eigen::Matrix3d S;
+  S << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  return S;
+}
+
+Mat6 mass_matrix(const gw::MassProperties& m, const Eigen::Vector3d& ref) {
+  Mat6 M = Mat6::Zero();
+  Eigen::Vector3d r = m.cog - ref;
+  Eigen::Matrix3d Ig = m.mass_kg * m.gyration.cwiseAbs2().asDiagonal().toDenseMatrix();
+  Eigen::Matrix3d Io = Ig + m.mass_kg * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+  M.topLeftCorner<3, 3>() = m.mass_kg * Eigen::Matrix3d::Identity();
+  M.topRightCorner<3, 3>() = -m.mass_kg * skew(r);
+  M.bottomLeftCorner<3, 3>() = m.mass_kg * skew(r);
+  M.bottomRightCorner<3, 3>() = Io;
+  return M;
+}
+
+Mat6 restoring(const Hydrostatics& hs, const gw::MassProperties& m, double g, const Eigen::Vector3d& ref) {
+  Mat6 C = hs.C_buoyancy;
+  Eigen::Vector3d r = m.cog - ref;
+  C(3, 3) -= m.mass_kg * g * r.z();
+  C(4, 4) -= m.mass_kg * g * r.z();
+  C(3, 5) += m.mass_kg * g * r.x();
+  C(4, 5) += m.mass_kg * g * r.y();
+  return C;
+}
+
+void write_wamit(const std::string& prefix, const BemResult& r, double rho, double g, double ulen) {
+  // WAMIT: period T, Abar_ij = A_ij / (rho L^k), Bbar_ij = B_ij / (rho L^k omega),
+  // k = 3 (i,j <= 3), 4 (mixed), 5 (both rotational); Xbar_i = X_i / (rho g A L^m), m = 2 or 3.
+  auto kexp = [](int i, int j) { return 3 + (i >= 3 ? 1 : 0) + (j >= 3 ? 1 : 0); };
+  std::string f1 = prefix + ".1", f3 = prefix + ".3";
+  std::FILE* o1 = std::fopen((f1 + ".tmp").c_str(), "w");
+  std::FILE* o3 = std::fopen((f3 + ".tmp").c_str(), "w");
+  if (!o1 || !o3) {
+    if (o1) std::fclose(o1);
+    if (o3) std::fclose(o3);
+    throw gw::IoError(prefix, "cannot write the WAMIT .1/.3 files");
+  }
+  const double pi = 3.14159265358979323846;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      std::fprintf(o1, "%14.6E %5d %5d %14.6E\n", 0.0, i + 1, j + 1, r.A_inf(i, j) / (rho * std::pow(ulen, kexp(i, j))));
+  for (size_t w = 0; w < r.omega.size(); ++w) {
+    double T = 2 * pi / r.omega[w];
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        double s = rho * std::pow(ulen, kexp(i, j));
+        if (std::abs(r.A[w](i, j)) + std::abs(r.B[w](i, j)) == 0.0) continue;
+        std::fprintf(o1, "%14.6E %5d %5d %14.6E %14.6E\n", T, i + 1, j + 1, r.A[w](i, j) / s,
+                     r.B[w](i, j) / (s * r.omega[w]));
+      }
+    for (size_t b = 0; b < r.heading.size(); ++b)
+      for (int i = 0; i < 6; ++i) {
+        // WAMIT's convention is also e^{+i omega t} with phase relative to the crest at the origin.
+        auto X = r.X[b][w](i) / (rho * g * std::pow(ulen, i >= 3 ? 3 : 2));
+        std::fprintf(o3, "%14.6E %14.6E %5d %14.6E %14.6E %14.6E %14.6E\n", T, r.heading[b] * 180 / pi, i + 1,
+                     std::abs(X), std::arg(X) * 180 / pi, X.real(), X.imag());
+      }
+  }
+  bool ok = std::fclose(o1) == 0;
+  ok = std::fclose(o3) == 0 && ok;
+  if (!ok) throw gw::IoError(prefix, "write error on the WAMIT files");
+  std::filesystem::rename(f1 + ".tmp", f1);
+  std::filesystem::rename(f3 + ".tmp", f3);
+}
+
+BemResult run_hydro(const HydroRun& run, const gw::Provenance& prov) {
+  if (run.bem.heading.empty()) throw gw::BadInput("command line", "headings-deg", "at least one heading");
+  if (!(run.mass.mass_kg >= 0.0)) throw gw::BadInput("command line", "mass", "a mass >= 0 kg");
+  spdlog::info("hydro: {} frequencies, {} headings, mesh {}", run.bem.omega.size(), run.bem.heading.size(),
+               run.mesh.source);
+  BemResult r = solve_bem(run.mesh, run.bem);
+  spdlog::info("hydro: {} panels ({} lid), {} unknowns per symmetry class, setup {:.2f} s, solve {:.2f} s", r.n_panels,
+               r.n_lid, r.n_unknowns, r.setup_seconds, r.solve_seconds);
+  gw::MassProperties mp = run.mass;
+  const double rho = run.bem.rho, g = run.bem.g;
+  if (mp.mass_kg == 0.0) mp.mass_kg = rho * r.hs.volume;
+  double imbalance = mp.mass_kg / (rho * r.hs.volume) - 1.0;
+  if (std::abs(imbalance) > 0.01)
+    spdlog::warn("hydro: mass {:.6g} kg differs from rho V = {:.6g} kg by {:.1f} % (body not in equilibrium)",
+                 mp.mass_kg, rho * r.hs.volume, 100 * imbalance);
+  const Eigen::Vector3d ref = run.bem.ref;
+  Mat6 M = mass_matrix(mp, ref), C = restoring(r.hs, mp, g, ref);
+
+  const size_t nw = r.omega.size(), nb = r.heading.size();
+  std::vector<double> A(nw * 36), B(nw * 36), xr(nb * nw * 6), xi(nb * nw * 6), fr(xr.size()), fi(xr.size()),
+      hr(xr.size()), hi(xr.size());
+  for (size_t w = 0; w < nw; ++w)
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        A[w * 36 + i * 6 + j] = r.A[w](i, j);
+        B[w * 36 + i * 6 + j] = r.B[w](i, j);
+      }
+  for (size_t b = 0; b < nb; ++b)
+    for (size_t w = 0; w < nw; ++w)
+      for (int k = 0; k < 6; ++k) {
+        size_t q = (b * nw + w) * 6 + k;
+        xr[q] = r.X[b][w](k).real();
+        xi[q] = r.X[b][w](k).imag();
+        fr[q] = r.X_fk[b][w](k).real();
+        fi[q] = r.X_fk[b][w](k).imag();
+        hr[q] = r.X_haskind[b][w](k).real();
+        hi[q] = r.X_haskind[b][w](k).imag();
+      }
+  gw::h5::Writer out(run.out, "greenwater.hydro", prov);
+  out.write("/omega", r.omega);
+  out.write("/heading", r.heading);
+  out.write("/added_mass", A.data(), {nw, 6, 6});
+  out.write("/radiation_damping", B.data(), {nw, 6, 6});
+  out.write_matrix("/added_mass_inf", r.A_inf);
+  gw::h5::Dims xd{nb, nw, 6};
+  out.write("/excitation_re", xr.data(), xd);
+  out.write("/excitation_im", xi.data(), xd);
+  out.write("/froude_krylov_re", fr.data(), xd);
+  out.write("/froude_krylov_im", fi.data(), xd);
+  out.write("/haskind_re", hr.data(), xd);
+  out.write("/haskind_im", hi.data(), xd);
+  out.write("/reference_point", std::vector<double>{ref.x(), ref.y(), ref.z()});
+  out.write_matrix("/hydrostatics/stiffness", C);
+  out.write_scalar("/hydrostatics/volume", r.hs.volume);
+  out.write("/hydrostatics/centre_of_buoyancy", std::vector<double>{r.hs.cob.x(), r.hs.cob.y(), r.hs.cob.z()});
+  out.write_scalar("/hydrostatics/waterplane_area", r.hs.awp);
+  out.write_scalar("/hydrostatics/wetted_area", r.hs.wetted_area);
+  out.write_matrix("/mass/mass_matrix", M);
+  out.write("/mass/cog", std::vector<double>{mp.cog.x(), mp.cog.y(), mp.cog.z()});
+  out.write("/mass/gyration", std::vector<double>{mp.gyration.x(), mp.gyration.y(), mp.gyration.z()});
+  out.write_scalar("/mass/mass", mp.mass_kg);
+  out.write("/mesh/n_panels", std::vector<int32_t>{r.n_panels});
+  out.write("/mesh/n_lid_panels", std::vector<int32_t>{r.n_lid});
+  out.write("/mesh/symmetric", std::vector<int32_t>{r.symmetric ? 1 : 0});
+  out.attr("/", "rho", rho);
+  out.attr("/", "g", g);
+  out.attr("/", "mesh", run.mesh.source);
+  out.attr("/", "time_convention", std::string("exp(+i omega t)"));
+  if (!run.wamit_prefix.empty()) write_wamit(run.wamit_prefix, r, rho, g, 1.0);
+  out.commit();
+  return r;
+}
+
+}  // namespace gw::motion
