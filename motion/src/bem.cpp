@@ -175,8 +175,18 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
       gri.z() = -gri.z();
       P[k] = phi;
       Pi[k] = phii;
-      DP[k] = body_row ? gr.dot(fi.n) : 0.0;
-      DPi[k] = body_row ? gri.dot(fi.n) : 0.0;
+      if (opt.potential) {
+        // d/dn_xi of 1/r and 1/r' at the field point (double layers), body sources only
+        bool body_col = (j % Nh) < Nb;
+        Vec3 gx;
+        double dum;
+        rankine(pj, xi, dum, gx);  // gradient at the image point, not reflected
+        DP[k] = body_col ? -pj.n.dot(gr) : 0.0;
+        DPi[k] = body_col ? -pj.n.dot(gx) : 0.0;
+      } else {
+        DP[k] = body_row ? gr.dot(fi.n) : 0.0;
+        DPi[k] = body_row ? gri.dot(fi.n) : 0.0;
+      }
       double rimg = (xi - pj.c).norm();
       kind[k] = (i == j) ? 2 : (rimg < 3.0 * pj.diam ? 1 : 0);
     }
@@ -229,13 +239,18 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
             d += s * (DP[km] - DPi[km]);
             sv += s * (P[km] - Pi[km]);
           }
-          M(i, j) = d - (i == j ? 2.0 * pi : 0.0);
+          if (opt.potential) {
+            M(i, j) = (i == j ? 2.0 * pi : 0.0) - d;
+          } else {
+            M(i, j) = d - (i == j ? 2.0 * pi : 0.0);
+          }
           S(i, j) = sv;
         }
       Eigen::MatrixXd rhs(Nb, dofs.size());
       for (int i = 0; i < Nb; ++i)
         for (size_t c = 0; c < dofs.size(); ++c) rhs(i, c) = gn[i](dofs[c]);
-      Eigen::MatrixXd phi = S * Eigen::PartialPivLU<Eigen::MatrixXd>(M).solve(rhs);
+      Eigen::MatrixXd phi = opt.potential ? Eigen::MatrixXd(Eigen::PartialPivLU<Eigen::MatrixXd>(M).solve(-S * rhs))
+                                          : Eigen::MatrixXd(S * Eigen::PartialPivLU<Eigen::MatrixXd>(M).solve(rhs));
       double f = sym ? 2.0 : 1.0;
       for (size_t c = 0; c < dofs.size(); ++c)
         for (int l : dofs) {
@@ -257,12 +272,14 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
     if (failed) continue;
     const double omega = opt.omega[iw], K = omega * omega / g;
     const int nm = static_cast<int>(modes.size());
-    std::vector<MatC> M(nm, MatC(Nh, Nh)), S(nm, MatC(Nb, Nh));
+    std::vector<MatC> M(nm, MatC(Nh, Nh)), S(nm, opt.potential ? MatC(Nh, Nb) : MatC(Nb, Nh));
     for (int i = 0; i < Nh; ++i) {
       const Vec3 x = srcs[i].p.c;
       const Vec3 n = srcs[i].p.n;
       const bool body_row = i < Nb;
       for (int j = 0; j < Nh; ++j) {
+        const bool body_col = j < Nb;
+        const bool want_grad = opt.potential ? body_col : body_row;
         cd fs[2], fd[2];
         for (int h = 0; h < (sym ? 2 : 1); ++h) {
           int jj = j + h * Nh;
@@ -271,19 +288,36 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
           cd gwv(0.0);
           Eigen::Vector3cd gg = Eigen::Vector3cd::Zero();
           if (kind[k] == 0) {
-            wave_integral({{sj.p.c, sj.p.area}}, x, K, gwv, gg, body_row);
+            wave_integral({{sj.p.c, sj.p.area}}, x, K, gwv, gg, want_grad);
           } else {
-            wave_integral(kind[k] == 2 ? sj.self : sj.fan, x, K, gwv, gg, body_row);
+            wave_integral(kind[k] == 2 ? sj.self : sj.fan, x, K, gwv, gg, want_grad);
           }
           fs[h] = P[k] + Pi[k] + gwv;
           // d_z of the wave part contains 2K/r', integrated exactly through Pi.
-          fd[h] = body_row ? DP[k] + DPi[k] + n.cast<cd>().dot(gg) + 2.0 * K * n.z() * Pi[k] : cd(0.0);
+          if (!opt.potential) {
+            fd[h] = body_row ? DP[k] + DPi[k] + n.cast<cd>().dot(gg) + 2.0 * K * n.z() * Pi[k] : cd(0.0);
+          } else if (body_col) {
+            const Vec3& nj = sj.p.n;  // d/dn_xi: horizontal gradient changes sign, vertical does not
+            fd[h] = DP[k] + DPi[k] - gg(0) * nj.x() - gg(1) * nj.y() + gg(2) * nj.z() + 2.0 * K * nj.z() * Pi[k];
+          } else {
+            fd[h] = 0.0;
+          }
         }
         for (int m = 0; m < nm; ++m) {
           double s = modes[m].first;
           cd vs = sym ? fs[0] + s * fs[1] : fs[0];
           cd vd = sym ? fd[0] + s * fd[1] : fd[0];
-          if (body_row) {
+          if (opt.potential) {
+            // body rows: (2 pi - D) phi - 4 pi S_lid mu = -S V; lid rows: D phi + 4 pi S_lid mu = S V
+            // (the lid layer mu vanishes for the exact solution; it only removes the
+            // interior eigenfunctions, see docs/hydro.md)
+            if (body_col) {
+              M[m](i, j) = body_row ? (i == j ? 2.0 * pi : 0.0) - vd : vd;
+              S[m](i, j) = vs;
+            } else {
+              M[m](i, j) = (body_row ? -4.0 * pi : 4.0 * pi) * vs;
+            }
+          } else if (body_row) {
             M[m](i, j) = vd - (i == j ? 2.0 * pi : 0.0);
             S[m](i, j) = vs;
           } else {
@@ -320,6 +354,11 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
           rhs(i, nr + ib) = v;
         }
       }
+      if (opt.potential) {
+        MatC v = rhs.topRows(Nb);
+        rhs = S[m] * v;
+        rhs.topRows(Nb) *= -1.0;
+      }
       Eigen::PartialPivLU<MatC> lu(M[m]);
       MatC sigma = lu.solve(rhs);
       if (!sigma.allFinite()) {
@@ -330,7 +369,7 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
         }
         break;
       }
-      MatC phi = S[m] * sigma;
+      MatC phi = opt.potential ? MatC(sigma.topRows(Nb)) : MatC(S[m] * sigma);
       phi_r[m] = phi.leftCols(nr);
       phi_d[m] = phi.rightCols(nb);
       double f = sym ? 2.0 : 1.0;

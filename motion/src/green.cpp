@@ -20,21 +20,6 @@ constexpr std::array<double, 8> gl8_w = {0.1012285362903763, 0.2223810344533745,
                                          0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
                                          0.2223810344533745, 0.1012285362903763};
 
-// Composite 8-point Gauss-Legendre of f over [0, b] in pieces of length <= 0.5.
-template <class F>
-double integrate(F&& f, double b) {
-  if (b <= 0.0) return 0.0;
-  int n = std::max(1, static_cast<int>(std::ceil(b / 0.5)));
-  double h = b / n, sum = 0.0;
-  for (int k = 0; k < n; ++k) {
-    double a = k * h, m = a + 0.5 * h;
-    double part = 0.0;
-    for (int q = 0; q < 8; ++q) part += gl8_w[q] * f(m + 0.5 * h * gl8_x[q]);
-    sum += 0.5 * h * part;
-  }
-  return sum;
-}
-
 // Hankel's large-argument expansions of J_n, Y_n (n = 0, 1); error < 1e-9 for x >= 30.
 void hankel(int n, double x, double& J, double& Y) {
   double mu = 4.0 * n * n, e = 8.0 * x;
@@ -97,6 +82,35 @@ void far_nonosc(double X, double Y, double& N, double& NX) {
   }
 }
 
+// L and L_X from L0(X), L0'(X) (Struve/Bessel, depend on X only) and the two t-integrals,
+// computed together: t = -X sinh(s) maps [Y, 0] to [0, asinh(-Y/X)] and removes the
+// 1/sqrt(X^2 + t^2) peak; cosh^2 = 1 + sinh^2.
+void direct_from(double X, double Y, double L0, double dL0, double& L, double& LX) {
+  double smax = std::asinh(-Y / X);
+  double I = 0.0, IX = 0.0;
+  if (smax > 0.0) {
+    int n = std::max(1, static_cast<int>(std::ceil(smax / 0.5)));
+    double h = smax / n;
+    for (int k = 0; k < n; ++k) {
+      double m = (k + 0.5) * h;
+      for (int q = 0; q < 8; ++q) {
+        double sv = m + 0.5 * h * gl8_x[q], sh = std::sinh(sv);
+        double f = 0.5 * h * gl8_w[q] * std::exp(Y + X * sh);
+        I += f;
+        IX += f / (1.0 + sh * sh);
+      }
+    }
+  }
+  double e = std::exp(Y);
+  L = e * L0 - I;
+  LX = e * dL0 + IX / X;
+}
+
+void l0_pair(double X, double& L0, double& dL0) {
+  L0 = -0.5 * pi * (struve(0, X) + std::cyl_neumann(0.0, X));
+  dL0 = -1.0 + 0.5 * pi * (struve(1, X) + std::cyl_neumann(1.0, X));
+}
+
 // Grid mapping v = s^2 / (s + b): fine (quadratic) near 0, uniform far away.
 constexpr double map_b = 1.0;
 inline double to_s(double v) { return 0.5 * (v + std::sqrt(v * v + 4.0 * map_b * v)); }
@@ -123,13 +137,16 @@ void build() {
   t->nx = static_cast<int>(std::ceil(to_s(Xt) / hs)) + 3;
   t->ny = static_cast<int>(std::ceil(to_s(Yt) / hs)) + 3;
   t->r.assign(static_cast<size_t>(t->nx) * t->ny * 2, 0.0);
+  std::vector<double> l0(t->nx), dl0(t->nx);
+#pragma omp parallel for schedule(static)
+  for (int ix = 0; ix < t->nx; ++ix) l0_pair(std::max(from_s(ix * hs), 1e-9), l0[ix], dl0[ix]);
 #pragma omp parallel for schedule(dynamic, 4)
   for (int iy = 0; iy < t->ny; ++iy) {
     double Y = -from_s(iy * hs);
     for (int ix = 0; ix < t->nx; ++ix) {
       double X = std::max(from_s(ix * hs), 1e-9);
       double L, LX;
-      direct(X, Y, L, LX);
+      direct_from(X, Y, l0[ix], dl0[ix], L, LX);
       double d = std::hypot(X, Y), e = std::exp(Y);
       size_t k = (static_cast<size_t>(iy) * t->nx + ix) * 2;
       t->r[k] = L + e * (std::log(d - Y) + d);
@@ -167,21 +184,9 @@ double struve_h1(double x) { return struve(1, x); }
 
 void direct(double X, double Y, double& L, double& LX) {
   X = std::max(X, 1e-9);
-  double e = std::exp(Y);
-  double L0 = -0.5 * pi * (struve(0, X) + std::cyl_neumann(0.0, X));
-  double dL0 = -1.0 + 0.5 * pi * (struve(1, X) + std::cyl_neumann(1.0, X));
-  // t = -X sinh(s) maps [Y, 0] to [0, asinh(-Y/X)] and removes the 1/sqrt(X^2+t^2) peak.
-  double smax = std::asinh(-Y / X);
-  double I = integrate([&](double s) { return std::exp(Y + X * std::sinh(s)); }, smax);
-  double IX = integrate(
-                  [&](double s) {
-                    double c = std::cosh(s);
-                    return std::exp(Y + X * std::sinh(s)) / (c * c);
-                  },
-                  smax) /
-              X;
-  L = e * L0 - I;
-  LX = e * dL0 + IX;
+  double L0, dL0;
+  l0_pair(X, L0, dL0);
+  direct_from(X, Y, L0, dL0, L, LX);
 }
 
 void init() { std::call_once(g_once, build); }

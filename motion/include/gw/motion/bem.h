@@ -22,6 +22,9 @@ struct BemOptions {
   std::vector<double> heading;   // rad, direction the waves travel (pi = head seas)
   bool use_symmetry = true;      // use y = 0 when declared or detected
   bool lid = true;               // irregular-frequency removal
+  // Green's-identity (potential) formulation with unknown potentials; false: source
+  // formulation (unknown source strengths).
+  bool potential = true;
   double lid_size = 1.0;         // lid panel size / median waterline panel length
   Eigen::Vector3d ref = Eigen::Vector3d::Zero();  // reference point of moments and rotations
   std::vector<Eigen::Vector3d> field_points;      // where the wave field is wanted (z <= 0 used)
