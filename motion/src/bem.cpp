@@ -136,7 +136,7 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
   if (!(opt.rho > 0.0)) throw gw::BadInput("command line", "rho", "a density > 0 kg/m^3");
 
   Body body = prepare_body(mesh, opt.use_symmetry);
-  if (opt.lid) body.lid = make_lid(body, opt.lid_size);
+  if (opt.lid) body.lid = make_lid(body, opt.lid_size, opt.lid_inset);
   const bool sym = body.symmetric;
   const int Nb = static_cast<int>(body.panels.size()), Nl = static_cast<int>(body.lid.size());
   const int Nh = Nb + Nl, Ns = sym ? 2 * Nh : Nh;

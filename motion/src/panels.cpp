@@ -268,7 +268,7 @@ Body prepare_body(const gw::Mesh& mesh, bool use_symmetry) {
   return body;
 }
 
-std::vector<Panel> make_lid(const Body& body, double size_factor) {
+std::vector<Panel> make_lid(const Body& body, double size_factor, double inset) {
   struct Seg {
     double xa, ya, xb, yb;
   };
@@ -311,11 +311,26 @@ std::vector<Panel> make_lid(const Body& body, double size_factor) {
     if (body.symmetric) lo = 0.0;
     if (hi < lo) hi = lo;
   };
+  // Keep the lid a distance inset x delta inside the waterline: its collocation points then
+  // stay clear of the near field of the hull panels, where constant panels represent the
+  // potential poorly; the uncovered strip only has interior eigenfrequencies far above
+  // the band (docs/hydro.md).
+  double gap = inset * delta;
+  auto range_in = [&](double x, double& lo, double& hi) {
+    range(x, lo, hi);
+    if (!body.symmetric) lo += gap;
+    hi -= gap;
+    if (hi < lo) hi = lo;
+  };
+  double x_lo = xmin + gap, x_hi = xmax - gap;
+  if (x_hi <= x_lo) return {};
+  xmin = x_lo;
+  xmax = x_hi;
   int nx = std::max(2, static_cast<int>(std::ceil((xmax - xmin) / delta)));
   std::vector<double> xs(nx + 1), lo(nx + 1), hi(nx + 1);
   for (int k = 0; k <= nx; ++k) {
     xs[k] = xmin + (xmax - xmin) * k / nx;
-    range(xs[k], lo[k], hi[k]);
+    range_in(xs[k], lo[k], hi[k]);
   }
   std::vector<Panel> lid;
   for (int k = 0; k < nx; ++k) {

@@ -61,8 +61,9 @@ struct Body {
 Body prepare_body(const gw::Mesh& mesh, bool use_symmetry);
 
 // Interior waterplane lid (z = 0) inside the waterline of the body, for y >= 0 on a
-// symmetric body, with panels of about size_factor x the waterline panel length.
+// symmetric body, with panels of about size_factor x the waterline panel length, kept
+// inset x that panel size inside the waterline.
 // Requires a waterplane whose sections at constant x are single intervals.
-std::vector<Panel> make_lid(const Body& body, double size_factor);
+std::vector<Panel> make_lid(const Body& body, double size_factor, double inset);
 
 }  // namespace gw::motion
