@@ -1,5 +1,6 @@
 #include "gw/config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -32,6 +33,21 @@ std::string range_text(double lo, double hi, const std::string& unit) {
   return fmt::format("a number in [{}, {}]{}", lo, hi, u);
 }
 std::string fmtnum(double v) { return fmt::format("{}", v); }
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> d(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t prev = d[0];
+    d[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      size_t cur = d[j];
+      d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      prev = cur;
+    }
+  }
+  return d[b.size()];
+}
 }  // namespace
 
 Table::Table(const toml::table* t, std::shared_ptr<Context> ctx, std::string prefix)
@@ -45,7 +61,20 @@ const std::string& Table::file() const {
 }
 
 void Table::fail(const std::string& key, const std::string& expected) const {
-  throw BadInput(where(*ctx_, t_ ? t_->get(key) : nullptr), field(key), expected);
+  const toml::node* n = t_ ? t_->get(key) : nullptr;
+  std::string hint;
+  if (!n && t_) {
+    // A required key is missing: a near-miss among the keys nobody asked for is likely a typo.
+    const auto& known = ctx_->known[t_];
+    for (auto&& [k, v] : *t_) {
+      std::string other(k.str());
+      if (known.count(other) || edit_distance(other, key) > 2) continue;
+      auto src = v.source();
+      hint = fmt::format(" (did you mean '{}' at line {}?)", other, src.begin.line);
+      break;
+    }
+  }
+  throw BadInput(where(*ctx_, n), field(key), expected + hint);
 }
 
 const toml::node* Table::get(const std::string& key) const {
