@@ -23,10 +23,10 @@ double section_m(const HullForm& h, double x) {
   const double L2 = 0.5 * h.lwl;
   if (x >= h.wp_x_max) {
     double u = clamp01((x - h.wp_x_max) / (L2 - h.wp_x_max));
-    return h.sec_m_fwd + (h.sec_m_mid - h.sec_m_fwd) * (1 - u * u);
+    return h.sec_m_fwd + (h.sec_m_mid - h.sec_m_fwd) * (1 - std::pow(u, h.sec_blend));
   }
   double u = clamp01((h.wp_x_max - x) / (h.wp_x_max + L2));
-  return h.sec_m_aft + (h.sec_m_mid - h.sec_m_aft) * (1 - u * u);
+  return h.sec_m_aft + (h.sec_m_mid - h.sec_m_aft) * (1 - std::pow(u, h.sec_blend));
 }
 // Dome: half ellipsoid centred at (dome_x, 0, -draft/2), semi-axes (length/2, width/2, c) with
 // its bottom at -(draft + dome_depth); its upper part lies inside the hull.
@@ -101,7 +101,7 @@ double hull_deck_height(const HullForm& h, double x) {
 }
 
 double hull_deck_half_breadth(const HullForm& h, double x) {
-  const double half = 0.5 * h.beam_max, xm = h.wp_x_max, xh = hull_x_head(h), L2 = 0.5 * h.lwl;
+  const double half = 0.5 * h.beam_max, xm = h.deck_x_max, xh = hull_x_head(h), L2 = 0.5 * h.lwl;
   double bd;
   if (x >= xm) {
     double u = clamp01((x - xm) / (xh - xm));
@@ -128,6 +128,10 @@ double hull_half_breadth(const HullForm& h, double x, double z) {
     if (T > 0 && -z < T) {
       const double zeta = -z / T;
       y = hull_wl_half_breadth(h, x) * std::pow(std::max(0.0, 1 - std::pow(zeta, section_m(h, x))), 1.0 / h.sec_q);
+      if (h.wl_flare > 0) {
+        const double u = std::min(1.0, zeta / h.wl_flare_depth);
+        y *= 1 - h.wl_flare * (1 - (1 - u) * (1 - u));
+      }
     }
     return std::max(y, dome_half_breadth(h, x, z));
   }
@@ -223,6 +227,12 @@ Mesh hull_mesh(const HullForm& h, const HullMeshOptions& o, bool half) {
   }
   xs.front() = -L2;
   xs.back() = L2;
+  if (h.dome) {
+    // a station through the deepest point of the dome, so the mesh reaches the full draught
+    auto it = std::min_element(xs.begin() + 1, xs.end() - 1,
+                               [&](double a, double b) { return std::abs(a - h.dome_x) < std::abs(b - h.dome_x); });
+    *it = h.dome_x;
+  }
   for (int i = 1; i <= no; ++i) xs.push_back(L2 + (xh - L2) * i / no);
 
   Mesh m;
@@ -381,19 +391,28 @@ struct Param {
 
 }  // namespace
 
-double fit_hull_form(HullForm& h, const Table1& t, const HullMeshOptions& o, std::vector<std::string>* log) {
+namespace {
+double lm_fit(HullForm& h, const Table1& t, const HullMeshOptions& o, std::vector<std::string>* log) {
   const double L = h.lwl;
   std::vector<Param> ps = {
       {&HullForm::wp_x_max, -0.15 * L, 0.15 * L, "wp_x_max"},
-      {&HullForm::wp_exp_fwd, 1.05, 12.0, "wp_exp_fwd"},
-      {&HullForm::wp_exp_aft, 1.05, 12.0, "wp_exp_aft"},
+      {&HullForm::wp_exp_fwd, 0.6, 12.0, "wp_exp_fwd"},
+      {&HullForm::wp_exp_aft, 0.6, 12.0, "wp_exp_aft"},
       {&HullForm::wp_parallel, 0.0, 0.7, "wp_parallel"},
       {&HullForm::transom_beam, 0.0, 0.95, "transom_beam"},
       {&HullForm::sec_m_mid, 1.2, 30.0, "sec_m_mid"},
-      {&HullForm::sec_m_fwd, 0.6, 10.0, "sec_m_fwd"},
-      {&HullForm::sec_m_aft, 0.6, 20.0, "sec_m_aft"},
+      {&HullForm::sec_m_fwd, 0.3, 10.0, "sec_m_fwd"},
+      {&HullForm::sec_m_aft, 0.3, 20.0, "sec_m_aft"},
       {&HullForm::sec_q, 0.8, 12.0, "sec_q"},
+      {&HullForm::transom_draft, 0.02, 0.6, "transom_draft"},
+      {&HullForm::sec_blend, 0.3, 8.0, "sec_blend"},
+      {&HullForm::wl_flare, 0.0, 0.4, "wl_flare"},
+      {&HullForm::wl_flare_depth, 0.05, 1.0, "wl_flare_depth"},
+      {&HullForm::run, 0.05, 0.5, "run"},
+      {&HullForm::forefoot, 0.01, 0.2, "forefoot"},
   };
+  // CG47-type domes need the hull keel under the dome (see validate()): keep the forefoot short.
+  if (h.dome) ps.back().hi = std::min(ps.back().hi, 0.9 * (0.5 * L - (h.dome_x + 0.5 * h.dome_length)) / L + 0.01);
   // Residuals scaled by their tolerance (a residual of 1 = at the acceptance limit / 4).
   const double xo = t.x_origin_m;
   auto residuals = [&](const HullForm& hf) {
@@ -406,7 +425,8 @@ double fit_hull_form(HullForm& h, const Table1& t, const HullMeshOptions& o, std
     r.push_back((hs.cob.z() - t.VCB) / (0.0125 * std::abs(t.VCB)));
     r.push_back((hs.bml - t.BML) / (0.0125 * t.BML));
     r.push_back((hs.bmt - t.BMT) / (0.01));
-    r.push_back((hs.wetted_area - t.S) / (0.0125 * t.S) * 0.5);
+    r.push_back((hs.cob.z() + hs.bmt - t.VCB - t.BMT) / 0.0125);  // GMT error (VCG is given)
+    r.push_back((hs.wetted_area - t.S) / (0.0125 * t.S));
     return r;
   };
   auto get = [&](const HullForm& hf) {
@@ -495,6 +515,39 @@ double fit_hull_form(HullForm& h, const Table1& t, const HullMeshOptions& o, std
     if (!improved) break;
   }
   return std::sqrt(f);
+}
+}  // namespace
+
+double fit_hull_form(HullForm& h, const Table1& t, const HullMeshOptions& o, std::vector<std::string>* log) {
+  // Multi-start: the given form and two generic ones (moderate and full), best result kept.
+  std::vector<HullForm> starts(3, h);
+  starts[1].wp_x_max = 0;
+  starts[1].wp_exp_fwd = 1.8, starts[1].wp_exp_aft = 2.5, starts[1].wp_parallel = 0.1, starts[1].transom_beam = 0.6;
+  starts[1].sec_m_mid = 3, starts[1].sec_m_fwd = 1, starts[1].sec_m_aft = 1.5, starts[1].sec_q = 1.5;
+  starts[1].sec_blend = 2, starts[1].transom_draft = 0.15, starts[1].run = 0.3, starts[1].forefoot = 0.04;
+  starts[2] = starts[1];
+  starts[2].wp_exp_fwd = 1.2, starts[2].wp_exp_aft = 4, starts[2].wp_parallel = 0.3, starts[2].transom_beam = 0.8;
+  starts[2].sec_m_mid = 10, starts[2].sec_m_fwd = 0.8, starts[2].sec_m_aft = 1.2, starts[2].sec_q = 1.2;
+  starts[2].sec_blend = 1, starts[2].transom_draft = 0.3, starts[2].run = 0.2, starts[2].forefoot = 0.04;
+  double best = 1e300;
+  HullForm best_h = h;
+  for (size_t k = 0; k < starts.size(); ++k) {
+    HullForm hk = starts[k];
+    if (hk.dome) hk.forefoot = std::min(hk.forefoot, h.forefoot);
+    double r = 1e300;
+    try {
+      r = lm_fit(hk, t, o, log);
+    } catch (const Error&) {
+      continue;  // a start that produced an invalid form
+    }
+    if (log) log->push_back(fmt::format("start {}: weighted residual {:.4g}", k, r));
+    if (r < best) {
+      best = r;
+      best_h = hk;
+    }
+  }
+  h = best_h;
+  return best;
 }
 
 }  // namespace gw

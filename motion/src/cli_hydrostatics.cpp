@@ -41,14 +41,14 @@ int run_hydrostatics(const HydrostaticsCli& c, std::ostream& out) {
     if (s.mesh_file) throw BadInput(c.ship, "hull.mesh_file", "no user mesh with --fit (it fits the parametric form)");
     std::vector<std::string> log;
     double r = fit_hull_form(s.hull, s.table1, o, &log);
-    for (auto& l : log) spdlog::info("fit: {}", l);
+    for (auto& l : log) spdlog::debug("fit: {}", l);
     const HullForm& h = s.hull;
     out << fmt::format("# fitted [hull.form] for {} (weighted residual {:.3g}); paste into {}\n", s.name, r, c.ship);
     out << fmt::format("wp_x_max_m = {:.4f}\nwp_exp_fwd = {:.4f}\nwp_exp_aft = {:.4f}\nwp_parallel = {:.4f}\n"
                        "transom_beam = {:.4f}\nsec_m_mid = {:.4f}\nsec_m_fwd = {:.4f}\nsec_m_aft = {:.4f}\n"
-                       "sec_q = {:.4f}\n\n",
+                       "sec_q = {:.4f}\nsec_blend = {:.4f}\nwl_flare = {:.4f}\nwl_flare_depth = {:.4f}\ntransom_draft = {:.4f}\nrun = {:.4f}\nforefoot = {:.4f}\n\n",
                        h.wp_x_max, h.wp_exp_fwd, h.wp_exp_aft, h.wp_parallel, h.transom_beam, h.sec_m_mid,
-                       h.sec_m_fwd, h.sec_m_aft, h.sec_q);
+                       h.sec_m_fwd, h.sec_m_aft, h.sec_q, h.sec_blend, h.wl_flare, h.wl_flare_depth, h.transom_draft, h.run, h.forefoot);
   }
   Mesh closed = s.mesh_file ? ship_hull_mesh(s, o, false) : hull_mesh(s.hull, o, false);
   if (!s.mesh_file) check_mesh(closed, MeshKind::closed);

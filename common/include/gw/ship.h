@@ -76,11 +76,16 @@ struct HullForm {
   double transom_draft = 0.2;  // transom immersion / draft
   double forefoot = 0.05;      // length of the rounded forefoot / lwl
   double run = 0.3;            // length over which the keel rises to the transom / lwl
-  // Section exponents m at midships and at the ends (blended quadratically), q for all sections.
+  // Section exponents m at the maximum beam and at the ends, q for all sections.
   double sec_m_mid = 4, sec_m_fwd = 1.5, sec_m_aft = 2.5, sec_q = 2;
-  // Above water: deck half-breadth ends 1 - u^deck_exp_fwd forward of the maximum beam, falls to
+  // Flare band below the waterline: the half-breadth shrinks by the fraction wl_flare over the top
+  // wl_flare_depth of the local draught (smoothly), then keeps that factor to the keel.
+  double wl_flare = 0, wl_flare_depth = 0.2;
+  double sec_blend = 2;         // m(x) = m_end + (m_mid - m_end) (1 - u^sec_blend), u: 0 at max beam, 1 at the end
+  // Above water: deck half-breadth ends 1 - u^deck_exp_fwd forward of deck_x_max, falls to
   // deck_transom x half-beam at the transom; flare profile exponent (1 = straight flare).
   double deck_exp_fwd = 2, deck_transom = 0.85, flare_exp = 1.5;
+  double deck_x_max = 0;        // x of the maximum deck beam
   // Sheer: deck-at-side height above the calm waterline (see gw::hull_deck_height).
   double freeboard_mid = 0, bow_height = 0, sheer_start_x = 0;
   double forecastle_length = 0, forecastle_height = 0;
