@@ -271,9 +271,11 @@ Mesh hull_mesh(const HullForm& h, const HullMeshOptions& o, bool half) {
   std::vector<std::vector<int>> deck(ns);
   for (int i = 0; i < ns; ++i) {
     const double x = xs[i], bd = hull_deck_half_breadth(h, x), zd = hull_deck_height(h, x);
+    // The stem head is a point: no camber there (a vertical cap on y = 0 would be a fin).
+    const double camber = i + 1 == ns ? 0.0 : o.camber_m;
     for (int k = 0; k < nd; ++k) {
       double s = static_cast<double>(k) / nd;
-      deck[i].push_back(add(x, bd * s, zd + o.camber_m * (1 - s * s)));
+      deck[i].push_back(add(x, bd * s, zd + camber * (1 - s * s)));
     }
     deck[i].push_back(side[i].back());
   }
@@ -289,7 +291,13 @@ Mesh hull_mesh(const HullForm& h, const HullMeshOptions& o, bool half) {
     for (int id : outer) cl.push_back(add(x, 0.0, m.vertices[id].z()));
     for (size_t k = 0; k + 1 < outer.size(); ++k) quad(outer[k], cl[k], cl[k + 1], outer[k + 1]);
   }
-  m = weld(m, 1e-9 * h.lwl);
+  {
+    // the same tolerance mirror_y and the readers use, so the half mesh is what they rebuild
+    const double tol = 1e-6 * std::hypot(xh + L2, h.beam_max, hull_max_draft(h) + hull_deck_height(h, xh));
+    for (auto& v : m.vertices)
+      if (std::abs(v.y()) <= tol) v.y() = 0.0;
+    m = weld(m, tol);
+  }
   m.half_y = true;
   m.source = "parametric hull";
   if (!half) {

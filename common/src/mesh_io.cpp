@@ -127,6 +127,23 @@ Mesh weld(const Mesh& m, double tol) {
     if (n == 3) out.faces.push_back({c[0], c[1], c[2], c[2]});
     else out.faces.push_back({c[0], c[1], c[2], c[3]});
   }
+  // Drop vertices no panel uses (e.g. corners of collapsed panels), keeping their order.
+  std::vector<int> used(out.vertices.size(), -1);
+  std::vector<Eigen::Vector3d> kept;
+  for (auto& f : out.faces)
+    for (int& v : f) {
+      if (used[v] < 0) {
+        used[v] = 0;
+      }
+    }
+  for (size_t i = 0; i < used.size(); ++i)
+    if (used[i] == 0) {
+      used[i] = static_cast<int>(kept.size());
+      kept.push_back(out.vertices[i]);
+    }
+  for (auto& f : out.faces)
+    for (int& v : f) v = used[v];
+  out.vertices = std::move(kept);
   return out;
 }
 
@@ -136,13 +153,20 @@ Mesh mirror_y(const Mesh& m) {
   full.half_y = false;
   const int n = static_cast<int>(m.vertices.size());
   full.vertices = m.vertices;
+  // Points within the weld tolerance of y = 0 lie on the symmetry plane: put them on it, so
+  // that they weld with their mirror images and the half mesh stays what was checked.
+  const double tol = 1e-6 * bbox_diag(m);
+  for (auto& v : full.vertices)
+    if (std::abs(v.y()) <= tol) v.y() = 0.0;
   for (int i = 0; i < n; ++i) {
-    Eigen::Vector3d v = m.vertices[i];
+    Eigen::Vector3d v = full.vertices[i];
     v.y() = -v.y();
     full.vertices.push_back(v);
   }
   full.faces = m.faces;
-  for (const auto& f : m.faces) full.faces.push_back({f[3] + n, f[2] + n, f[1] + n, f[0] + n});
+  // Reversed order starting at the same corner keeps the 0-2 diagonal, so a non-planar quad is
+  // split the same way in both halves and the full mesh has exactly twice the half's integrals.
+  for (const auto& f : m.faces) full.faces.push_back({f[0] + n, f[3] + n, f[2] + n, f[1] + n});
   return weld(full);
 }
 
@@ -207,7 +231,7 @@ Mesh read_gdf(const std::filesystem::path& path) {
     const size_t nf = m.faces.size();
     for (size_t f = 0; f < nf; ++f) {
       auto q = m.faces[f];
-      m.faces.push_back({q[3] + n, q[2] + n, q[1] + n, q[0] + n});
+      m.faces.push_back({q[0] + n, q[3] + n, q[2] + n, q[1] + n});
     }
   }
   return weld(m);
@@ -271,31 +295,36 @@ Mesh read_stl(const std::filesystem::path& path, double weld_tol) {
     in >> tok;  // solid
     std::string rest;
     std::getline(in, rest);
+    // A read that failed or stopped at the end of the data means the file was cut short.
+    auto bad = [&](long f, const std::string& expected) -> BadFile {
+      in.clear();
+      const bool at_end = (in >> std::ws).eof();
+      return BadFile(file, fmt::format("{}ASCII STL facet {}: expected {}", at_end ? "truncated " : "", f, expected));
+    };
     while (in >> tok) {
       if (tok == "endsolid") {
         ended = true;
         break;
       }
-      if (tok != "facet") throw BadFile(file, fmt::format("ASCII STL facet {}: expected 'facet', got '{}'", facet + 1, tok));
+      if (tok != "facet") throw bad(facet + 1, "'facet', got '" + tok + "'");
       ++facet;
       std::string w;
       double nx, ny, nz;
       if (!(in >> w >> nx >> ny >> nz) || w != "normal")
-        throw BadFile(file, fmt::format("ASCII STL facet {}: expected 'normal nx ny nz' (truncated file?)", facet));
+        throw bad(facet, "'normal nx ny nz'");
       std::string o, l;
       if (!(in >> o >> l) || o != "outer" || l != "loop")
-        throw BadFile(file, fmt::format("ASCII STL facet {}: expected 'outer loop' (truncated file?)", facet));
+        throw bad(facet, "'outer loop'");
       Eigen::Vector3d v[3];
       for (int k = 0; k < 3; ++k) {
         double x, y, z;
         if (!(in >> w >> x >> y >> z) || w != "vertex")
-          throw BadFile(file, fmt::format("ASCII STL facet {}: expected 3 'vertex x y z' lines, found {} (truncated file?)",
-                                          facet, k));
+          throw bad(facet, fmt::format("3 'vertex x y z' lines, found {}", k));
         v[k] = Eigen::Vector3d(x, y, z);
       }
       std::string el, ef;
       if (!(in >> el >> ef) || el != "endloop" || ef != "endfacet")
-        throw BadFile(file, fmt::format("ASCII STL facet {}: expected 'endloop endfacet' (a facet has 3 vertices)", facet));
+        throw bad(facet, "'endloop endfacet' (a facet has 3 vertices)");
       add_tri(v[0], v[1], v[2]);
     }
     if (!ended) throw BadFile(file, fmt::format("truncated ASCII STL: no 'endsolid' after {} facets", facet));
