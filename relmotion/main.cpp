@@ -1,11 +1,4 @@
-// relmotion: thin executable over the gw_relmotion library.
-#include "gw/errors.h"
-#include "gw/stage.h"
+// relmotion: thin executable over the gw_relmotion library (docs/relmotion.md).
+#include "gw/relmotion.h"
 
-int main(int argc, char** argv) {
-  gw::StageApp s("relmotion", "greenwater relmotion stage");
-  s.app.require_subcommand(0);
-  return gw::run_stage(s, argc, argv, [&]() -> int {
-    throw gw::Error(gw::Exit::usage, "nothing to do (see relmotion --help)");
-  });
-}
+int main(int argc, char** argv) { return gw::relmotion::main_entry(argc, argv); }

@@ -10,4 +10,5 @@ FileSchema rao_schema();          // rao.cpp
 FileSchema deckflow_schema();     // deckflow.cpp
 FileSchema loads_schema();        // loads.cpp
 FileSchema structcheck_schema();  // structcheck.cpp
+FileSchema relmotion_schema();    // relmotion.cpp
 }  // namespace gw::schema
