@@ -286,27 +286,34 @@ std::vector<double> Sea::elevation_series(double x, double y, double t0, double 
   return out;
 }
 
+namespace {
+struct DepthFactors {
+  double zu, zw, zp;
+};
+// Airy depth functions: horizontal/pressure cosh k(z+h)/sinh kh, cosh k(z+h)/cosh kh,
+// vertical sinh k(z+h)/sinh kh; deep water (or kh > 20, equal to round-off) e^{kz}.
+DepthFactors depth_factors(double k, double z, double h) {
+  if (std::isinf(h) || k * h > 20) {
+    const double e = std::exp(k * z);
+    return {e, e, e};
+  }
+  const double sh = std::sinh(k * h);
+  return {std::cosh(k * (z + h)) / sh, std::sinh(k * (z + h)) / sh, std::cosh(k * (z + h)) / std::cosh(k * h)};
+}
+double clamp_depth(double z, double h) { return std::clamp(z, std::isinf(h) ? -deep : -h, 0.0); }
+}  // namespace
+
 Kinematics Sea::evaluate(const Eigen::Vector3d& r, double t, Frame f, double rho) const {
   Kinematics K;
   const bool sk = f == Frame::seakeeping;
   const double h = p_.depth_m;
-  const double z = std::clamp(r.z(), std::isinf(h) ? -deep : -h, 0.0);
+  const double z = clamp_depth(r.z(), h);
   for (size_t i = 0; i < c_.size(); ++i) {
     const Component& c = c_[i];
     const double we = sk ? c.omega_e : c.omega;
     const double ph = kx_[i] * r.x() + ky_[i] * r.y() - we * t + c.phase;
     const double cp = std::cos(ph), sp = std::sin(ph);
-    // Airy depth functions: horizontal/pressure cosh k(z+h)/sinh kh, cosh k(z+h)/cosh kh,
-    // vertical sinh k(z+h)/sinh kh; deep water (or kh > 20, equal to round-off) e^{kz}.
-    double zu, zw, zp;
-    if (std::isinf(h) || c.k * h > 20) {
-      zu = zw = zp = std::exp(c.k * z);
-    } else {
-      const double sh = std::sinh(c.k * h);
-      zu = std::cosh(c.k * (z + h)) / sh;
-      zw = std::sinh(c.k * (z + h)) / sh;
-      zp = std::cosh(c.k * (z + h)) / std::cosh(c.k * h);
-    }
+    const auto [zu, zw, zp] = depth_factors(c.k, z, h);
     const double a = c.amplitude, w = c.omega;
     const double ex = std::cos(c.direction), ey = std::sin(c.direction);
     K.eta += a * cp;
@@ -318,6 +325,73 @@ Kinematics Sea::evaluate(const Eigen::Vector3d& r, double t, Frame f, double rho
     K.p_dynamic += rho * g * a * zp * cp;
   }
   return K;
+}
+
+FixedPoints::FixedPoints(const Sea& sea, std::vector<Eigen::Vector3d> points, Frame f, double rho)
+    : sea_(&sea), pts_(std::move(points)), frame_(f), rho_(rho), nc_(sea.components().size()) {
+  const auto& c = sea.components();
+  const size_t n = pts_.size() * nc_;
+  cs_.resize(n), sn_.resize(n), zu_.resize(n), zw_.resize(n), zp_.resize(n);
+  for (const auto& k : c) ex_.push_back(std::cos(k.direction)), ey_.push_back(std::sin(k.direction));
+  for (size_t p = 0; p < pts_.size(); ++p) {
+    const Eigen::Vector3d& r = pts_[p];
+    const double z = clamp_depth(r.z(), sea.params().depth_m);
+    for (size_t i = 0; i < nc_; ++i) {
+      const double a = c[i].k * ex_[i] * r.x() + c[i].k * ey_[i] * r.y() + c[i].phase;
+      const size_t q = p * nc_ + i;
+      cs_[q] = std::cos(a);
+      sn_[q] = std::sin(a);
+      const auto d = depth_factors(c[i].k, z, sea.params().depth_m);
+      zu_[q] = d.zu, zw_[q] = d.zw, zp_[q] = d.zp;
+    }
+  }
+}
+
+void FixedPoints::elevation(double t, double* out) const {
+  const auto& c = sea_->components();
+  std::vector<double> act(nc_), ast(nc_);
+  for (size_t i = 0; i < nc_; ++i) {
+    const double w = frame_ == Frame::seakeeping ? c[i].omega_e : c[i].omega;
+    act[i] = c[i].amplitude * std::cos(w * t);
+    ast[i] = c[i].amplitude * std::sin(w * t);
+  }
+  for (size_t p = 0; p < pts_.size(); ++p) {
+    const double* cs = &cs_[p * nc_];
+    const double* sn = &sn_[p * nc_];
+    double eta = 0;
+    for (size_t i = 0; i < nc_; ++i) eta += cs[i] * act[i] + sn[i] * ast[i];
+    out[p] = eta;
+  }
+}
+
+void FixedPoints::evaluate(double t, Kinematics* out) const {
+  const auto& c = sea_->components();
+  std::vector<double> ct(nc_), st(nc_);
+  for (size_t i = 0; i < nc_; ++i) {
+    const double w = frame_ == Frame::seakeeping ? c[i].omega_e : c[i].omega;
+    ct[i] = std::cos(w * t);
+    st[i] = std::sin(w * t);
+  }
+  for (size_t p = 0; p < pts_.size(); ++p) {
+    Kinematics K;
+    for (size_t i = 0; i < nc_; ++i) {
+      const size_t q = p * nc_ + i;
+      // phase = A - w t: cos = cos A cos wt + sin A sin wt, sin = sin A cos wt - cos A sin wt.
+      const double cp = cs_[q] * ct[i] + sn_[q] * st[i];
+      const double sp = sn_[q] * ct[i] - cs_[q] * st[i];
+      const double a = c[i].amplitude, w = c[i].omega;
+      const double we = frame_ == Frame::seakeeping ? c[i].omega_e : w;
+      const double ex = ex_[i], ey = ey_[i];
+      K.eta += a * cp;
+      K.deta_dt += a * w * sp;
+      K.deta_dt_frame += a * we * sp;
+      const double uh = a * w * zu_[q] * cp, duh = a * w * w * zu_[q] * sp;
+      K.velocity += Eigen::Vector3d(uh * ex, uh * ey, a * w * zw_[q] * sp);
+      K.acceleration += Eigen::Vector3d(duh * ex, duh * ey, -a * w * w * zw_[q] * cp);
+      K.p_dynamic += rho_ * units::g * a * zp_[q] * cp;
+    }
+    out[p] = K;
+  }
 }
 
 }  // namespace gw::sea

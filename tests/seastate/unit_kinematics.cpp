@@ -107,3 +107,31 @@ TEST(Kinematics, SpreadingDirections) {
   Sea lc(params(deep, 0.0));
   for (const auto& k : lc.components()) EXPECT_EQ(k.direction, lc.params().heading_rad);
 }
+
+// FixedPoints (precomputed spatial phases) equals the direct sum to round-off.
+TEST(Kinematics, FixedPointsMatchDirect) {
+  for (double depth : {deep, 30.0}) {
+    SeaParams p = params(depth, 3.0);
+    Sea sea(p);
+    std::vector<Eigen::Vector3d> pts = {{0, 0, 0}, {50, -8, -3}, {-70, 10, 2}, {20, 3, -25}};
+    for (Frame f : {Frame::earth, Frame::seakeeping}) {
+      FixedPoints fp(sea, pts, f, 1025);
+      for (double t : {0.0, 33.3, 1799.83}) {
+        std::vector<double> eta(pts.size());
+        std::vector<Kinematics> K(pts.size());
+        fp.elevation(t, eta.data());
+        fp.evaluate(t, K.data());
+        for (size_t k = 0; k < pts.size(); ++k) {
+          const auto D = sea.evaluate(pts[k], t, f, 1025);
+          EXPECT_NEAR(eta[k], D.eta, 1e-9);
+          EXPECT_NEAR(K[k].eta, D.eta, 1e-9);
+          EXPECT_NEAR(K[k].deta_dt, D.deta_dt, 1e-9);
+          EXPECT_NEAR(K[k].deta_dt_frame, D.deta_dt_frame, 1e-9);
+          EXPECT_LT((K[k].velocity - D.velocity).norm(), 1e-9);
+          EXPECT_LT((K[k].acceleration - D.acceleration).norm(), 1e-9);
+          EXPECT_NEAR(K[k].p_dynamic, D.p_dynamic, 1e-5);
+        }
+      }
+    }
+  }
+}

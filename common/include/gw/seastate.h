@@ -160,4 +160,28 @@ class Sea {
   double band_lo_ = 0, band_hi_ = 0;
 };
 
+// A set of points fixed in one frame (e.g. panel centroids at their mean position in the
+// seakeeping frame): the spatial phase k.x + eps and the depth functions of every
+// (point, component) are computed once, so a time costs 2 N transcendental calls plus
+// O(N n_points) multiply-adds: cos(A - w t) = cos A cos wt + sin A sin wt. Results equal
+// Sea::evaluate to round-off (not bit for bit); the same inputs give the same bits.
+class FixedPoints {
+ public:
+  FixedPoints(const Sea& sea, std::vector<Eigen::Vector3d> points, Frame f = Frame::seakeeping,
+              double rho = 1025.0);
+  size_t size() const { return pts_.size(); }
+  const std::vector<Eigen::Vector3d>& points() const { return pts_; }
+  void elevation(double t, double* out) const;    // out[size()]
+  void evaluate(double t, Kinematics* out) const;  // out[size()]
+
+ private:
+  const Sea* sea_;
+  std::vector<Eigen::Vector3d> pts_;
+  Frame frame_;
+  double rho_;
+  size_t nc_;
+  std::vector<double> cs_, sn_, zu_, zw_, zp_;  // [n_point * n_component]
+  std::vector<double> ex_, ey_;                 // [n_component] direction cosines
+};
+
 }  // namespace gw::sea
