@@ -221,6 +221,21 @@ class SpreadingSampler {
 };
 }  // namespace
 
+std::string describe(const SeaParams& p) {
+  const auto& s = p.spectrum;
+  std::string out = fmt::format("sea.hs_m = {}\nsea.tp_s = {}\nsea.spectrum = \"{}\"\n", s.hs_m, s.tp_s,
+                                s.shape == Shape::jonswap ? "jonswap" : "bretschneider");
+  if (s.shape == Shape::jonswap)
+    out += fmt::format("sea.jonswap_gamma = {}\nsea.sigma_a = {}\nsea.sigma_b = {}\n", s.gamma, s.sigma_a, s.sigma_b);
+  out += fmt::format(
+      "sea.heading_rad = {}\nsea.spreading_s = {}\nsea.n_components = {}\nsea.bins = \"{}\"\n"
+      "sea.amplitudes = \"{}\"\nsea.tail_fraction = {}\nsea.depth_m = {}\nsea.speed_ms = {}\nsea.seed = {}\n",
+      p.heading_rad, p.spreading_s, p.n_components, p.bins == Bins::equal_width ? "equal_width" : "equal_energy",
+      p.amplitudes == Amplitudes::rayleigh ? "rayleigh" : "deterministic", p.tail_fraction,
+      std::isinf(p.depth_m) ? std::string("inf") : fmt::format("{}", p.depth_m), p.speed_ms, p.seed);
+  return out;
+}
+
 Sea::Sea(const SeaParams& p) : p_(p), spec_(p.spectrum) {
   if (p.n_components < 1) throw InternalError("Sea: n_components < 1");
   if (!(p.tail_fraction > 0 && p.tail_fraction < 0.1)) throw InternalError("Sea: tail_fraction not in (0, 0.1)");

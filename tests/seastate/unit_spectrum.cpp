@@ -132,3 +132,13 @@ TEST(Encounter, HeadAndFollowingSeas) {
   EXPECT_NEAR(best, g / (4 * U), 1e-9);
   EXPECT_NEAR(best_w, g / (2 * U), 2e-5);
 }
+
+TEST(Describe, EchoesEveryParameter) {
+  SeaParams p;
+  p.spectrum = bret(7.5, 15.0);
+  p.seed = 12345;
+  const std::string d = describe(p);
+  for (const char* k : {"sea.hs_m = 7.5", "sea.tp_s = 15", "sea.spectrum = \"bretschneider\"", "sea.seed = 12345",
+                        "sea.depth_m = inf", "sea.n_components = 200", "sea.amplitudes = \"deterministic\""})
+    EXPECT_NE(d.find(k), std::string::npos) << k << "\n" << d;
+}

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -107,6 +108,9 @@ struct SeaParams {
   double speed_ms = 0;  // mean forward speed U of the seakeeping frame (along earth +x)
   uint64_t seed = 1;
 };
+
+// "key = value" lines of every parameter (for Provenance::resolved_inputs and logs).
+std::string describe(const SeaParams& p);
 
 struct Component {
   double omega = 0;      // rad/s, absolute (earth-frame) frequency
