@@ -100,6 +100,17 @@ Study read_study(const cfg::CaseFile& f, const std::filesystem::path& base) {
       if (v != std::floor(v)) t.fail("sea_states", fmt::format("{} is not a whole sea-state number", v));
       sh.sea_states.push_back(static_cast<int>(v));
     }
+    if (t.has("ssc423_table4_incidents")) {
+      const size_t want = sh.sea_states.size() * s.headings_deg.size() * s.speeds_kn.size();
+      for (double v : t.numbers("ssc423_table4_incidents", 0, 1e6, "1")) {
+        if (v != std::floor(v)) t.fail("ssc423_table4_incidents", fmt::format("{} is not a whole count", v));
+        sh.published_incidents.push_back(static_cast<int>(v));
+      }
+      if (sh.published_incidents.size() != want)
+        t.fail("ssc423_table4_incidents",
+               fmt::format("has {} values; expected {} (sea states x headings x speeds, in that order)",
+                           sh.published_incidents.size(), want));
+    }
     s.ships.push_back(sh);
   }
   f.check_unknown();
@@ -154,6 +165,7 @@ std::vector<StudyCase> expand_study(const Study& st, const SeaStateTable& tab) {
   std::vector<StudyCase> out;
   std::set<std::string> names;
   for (const auto& sh : st.ships) {
+    size_t k_ship = 0;  // index into sh.published_incidents
     for (int ss : sh.sea_states) {
       const SeaStateDef* d = tab.find(ss);
       if (!d)
@@ -178,6 +190,8 @@ std::vector<StudyCase> expand_study(const Study& st, const SeaStateTable& tab) {
           c.time_step_s = st.time_step_s;
           c.n_steps = static_cast<int64_t>(std::floor(st.duration_s / st.time_step_s * (1 + 1e-12)));
           c.threshold_per_30min = st.threshold_per_30min;
+          if (!sh.published_incidents.empty()) c.published_incidents = sh.published_incidents[k_ship];
+          ++k_ship;
           c.seed = st.seed_mode == SeedMode::sea_state ? derive_seed(st.seed, static_cast<uint64_t>(ss))
                                                        : derive_seed(st.seed, fnv1a(c.name));
           const SynthesisSettings& y = st.synthesis;

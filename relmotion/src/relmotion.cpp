@@ -283,11 +283,12 @@ void print_cases(const std::filesystem::path& study_path, std::ostream& os) {
   const Study st = load_study(study_path);
   const SeaStateTable tab = load_seastates(st.seastates_file);
   os << "case\tship\tship_file\tsea_state\ths_m\tmodal_period_s\tspeed_kn\theading_deg\tseed\tduration_s\t"
-        "time_step_s\tn_steps\tthreshold_per_30min\n";
+        "time_step_s\tn_steps\tthreshold_per_30min\tssc423_incidents\n";
   for (const auto& c : expand_study(st, tab))
-    os << fmt::format("{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\n", c.name, c.ship, c.ship_file.string(),
-                      c.sea_state, c.hs_m, c.modal_period_s, c.speed_kn, c.heading_deg, c.seed, c.duration_s,
-                      c.time_step_s, c.n_steps, c.threshold_per_30min);
+    os << fmt::format("{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\n", c.name, c.ship,
+                      c.ship_file.string(), c.sea_state, c.hs_m, c.modal_period_s, c.speed_kn, c.heading_deg, c.seed,
+                      c.duration_s, c.time_step_s, c.n_steps, c.threshold_per_30min,
+                      c.published_incidents >= 0 ? std::to_string(c.published_incidents) : std::string("-"));
 }
 
 int main_entry(int argc, char** argv) {

@@ -109,6 +109,12 @@ TEST(Study, ShippedMatrix) {
   EXPECT_DOUBLE_EQ(c->hs_m, 24.6 * 0.3048);
   EXPECT_EQ(c->modal_period_s, 15);
   EXPECT_EQ(c->seed, other->seed);
+  // SSC-423 Table 4: CG47, 150 deg, 18 kn, SS7 had 44 incidents; USCG 378, 180 deg, 10 kn, SS7: 9.
+  EXPECT_EQ(c->published_incidents, 44);
+  EXPECT_EQ(other->published_incidents, 9);
+  int selected_in_report = 0;
+  for (const auto& k : cases) selected_in_report += k.published_incidents >= 10;
+  EXPECT_EQ(selected_in_report, 18);  // Table 4 counts >= 10: exactly the 18 rows of Table 5
   EXPECT_EQ(c->sea.seed, c->seed);
   EXPECT_EQ(c->sea.speed_ms, c->speed_ms);
   EXPECT_LT(c->seed, uint64_t{1} << 53);
@@ -172,6 +178,8 @@ TEST(BadInput, Study) {
              "time_step_s", "> 0");
   expect_bad([&] { gw::parse_study(good_study("name = \"cg47\"", "name = \"CG-47\""), "t.toml"); }, "ship[0].name",
              "lower-case");
+  expect_bad([&] { gw::parse_study(good_study("sea_states = [6, 7]", "sea_states = [6, 7]\nssc423_table4_incidents = [1, 2]"), "t.toml"); },
+             "ssc423_table4_incidents", "expected 18");
   // A sea state missing from the table is reported at expansion, naming the study file.
   const auto st = gw::parse_study(good_study("[6, 7]", "[6, 9]"), "t.toml");
   const auto tab = gw::parse_seastates("[[sea_state]]\nnumber = 6\nhs_ft = 16.4\nmodal_period_s = 12\n", "s.toml");

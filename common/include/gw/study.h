@@ -46,6 +46,9 @@ struct StudyShip {
   std::string name;                 // case-name prefix, [a-z0-9]+
   std::filesystem::path ship_file;  // resolved against the study file's directory
   std::vector<int> sea_states;
+  // SSC-423 Table 4 "green water incidents" for this ship, in case order (sea state, heading,
+  // speed as listed); empty when not given. For comparison only, never an input.
+  std::vector<int> published_incidents;
 };
 
 enum class SeedMode {
@@ -83,6 +86,7 @@ struct StudyCase {
   int64_t n_steps = 0;  // floor(duration / time step): 10588 for 1800 s at 0.17 s
   double threshold_per_30min = 0;
   uint64_t seed = 0;    // < 2^53 (exact as a double)
+  int published_incidents = -1;  // SSC-423 Table 4 count, -1 if none
   sea::SeaParams sea;   // ready for gw::sea::Sea
 };
 
