@@ -334,6 +334,7 @@ Kinematics Sea::evaluate(const Eigen::Vector3d& r, double t, Frame f, double rho
     K.eta += a * cp;
     K.deta_dt += a * w * sp;
     K.deta_dt_frame += a * we * sp;
+    K.slope += Eigen::Vector2d(-a * kx_[i] * sp, -a * ky_[i] * sp);
     const double uh = a * w * zu * cp, duh = a * w * w * zu * sp;
     K.velocity += Eigen::Vector3d(uh * ex, uh * ey, a * w * zw * sp);
     K.acceleration += Eigen::Vector3d(duh * ex, duh * ey, -a * w * w * zw * cp);
@@ -400,6 +401,7 @@ void FixedPoints::evaluate(double t, Kinematics* out) const {
       K.eta += a * cp;
       K.deta_dt += a * w * sp;
       K.deta_dt_frame += a * we * sp;
+      K.slope += Eigen::Vector2d(-a * c[i].k * ex * sp, -a * c[i].k * ey * sp);
       const double uh = a * w * zu_[q] * cp, duh = a * w * w * zu_[q] * sp;
       K.velocity += Eigen::Vector3d(uh * ex, uh * ey, a * w * zw_[q] * sp);
       K.acceleration += Eigen::Vector3d(duh * ex, duh * ey, -a * w * w * zw_[q] * cp);

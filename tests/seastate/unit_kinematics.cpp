@@ -36,8 +36,16 @@ TEST(Kinematics, SurfaceConditionsAndContinuity) {
       EXPECT_NEAR(K.velocity.z(), K.deta_dt, 1e-12);
       EXPECT_NEAR(K.p_dynamic, rho * gw::units::g * K.eta, 1e-9);
       EXPECT_NEAR(K.eta, sea.elevation(r0.x(), r0.y(), t, Frame::earth), 1e-12);
-      // d eta/dt and the acceleration against central differences.
+      // d eta/dt, the slope and the acceleration against central differences.
       const double h = 1e-4;
+      EXPECT_NEAR(K.slope.x(),
+                  (sea.elevation(r0.x() + h, r0.y(), t, Frame::earth) - sea.elevation(r0.x() - h, r0.y(), t, Frame::earth)) /
+                      (2 * h),
+                  1e-7);
+      EXPECT_NEAR(K.slope.y(),
+                  (sea.elevation(r0.x(), r0.y() + h, t, Frame::earth) - sea.elevation(r0.x(), r0.y() - h, t, Frame::earth)) /
+                      (2 * h),
+                  1e-7);
       EXPECT_NEAR(K.deta_dt,
                   (sea.elevation(r0.x(), r0.y(), t + h, Frame::earth) - sea.elevation(r0.x(), r0.y(), t - h, Frame::earth)) /
                       (2 * h),
@@ -128,6 +136,7 @@ TEST(Kinematics, FixedPointsMatchDirect) {
           EXPECT_NEAR(K[k].deta_dt, D.deta_dt, 1e-9);
           EXPECT_NEAR(K[k].deta_dt_frame, D.deta_dt_frame, 1e-9);
           EXPECT_LT((K[k].velocity - D.velocity).norm(), 1e-9);
+          EXPECT_LT((K[k].slope - D.slope).norm(), 1e-9);
           EXPECT_LT((K[k].acceleration - D.acceleration).norm(), 1e-9);
           EXPECT_NEAR(K[k].p_dynamic, D.p_dynamic, 1e-5);
         }

@@ -109,7 +109,13 @@ TEST(Synthesis, SameSeedBitForBit) {
     ASSERT_EQ(x.size(), y.size());
     EXPECT_EQ(std::memcmp(x.data(), y.data(), x.size() * sizeof(double)), 0);
     const auto ka = a.evaluate({3, 4, -5}, 77.7), kc = c.evaluate({3, 4, -5}, 77.7);
-    EXPECT_EQ(std::memcmp(&ka, &kc, sizeof ka), 0);
+    // Member by member (the struct has alignment padding).
+    auto same = [](const auto& u, const auto& v) { return std::memcmp(&u, &v, sizeof u) == 0; };
+    EXPECT_TRUE(same(ka.eta, kc.eta) && same(ka.deta_dt, kc.deta_dt) && same(ka.deta_dt_frame, kc.deta_dt_frame) &&
+                same(ka.p_dynamic, kc.p_dynamic));
+    EXPECT_TRUE(std::memcmp(ka.velocity.data(), kc.velocity.data(), 3 * sizeof(double)) == 0 &&
+                std::memcmp(ka.acceleration.data(), kc.acceleration.data(), 3 * sizeof(double)) == 0 &&
+                std::memcmp(ka.slope.data(), kc.slope.data(), 2 * sizeof(double)) == 0);
     p.seed += 1;
     Sea d(p);
     EXPECT_NE(d.elevation_series(10, 2, 0, 0.17, 10), a.elevation_series(10, 2, 0, 0.17, 10));

@@ -14,6 +14,8 @@
 
 #include <Eigen/Core>
 
+#include "gw/units.h"
+
 namespace gw::sea {
 
 inline constexpr double deep = std::numeric_limits<double>::infinity();
@@ -97,7 +99,7 @@ enum class Amplitudes {
 
 struct SeaParams {
   SpectrumParams spectrum;
-  double heading_rad = 3.141592653589793;  // mean wave direction beta (pi = head seas)
+  double heading_rad = gw::units::pi;     // mean wave direction beta (pi = head seas)
   double spreading_s = 0;                  // cos-2s exponent; 0 = long-crested
   int n_components = 200;
   Bins bins = Bins::equal_energy;
@@ -134,6 +136,7 @@ struct Kinematics {
   double eta = 0;          // free-surface elevation above the calm level at (x, y)
   double deta_dt = 0;      // d eta / dt at the earth-fixed point
   double deta_dt_frame = 0;  // d eta / dt following the frame point (= deta_dt for earth)
+  Eigen::Vector2d slope = Eigen::Vector2d::Zero();  // (d eta/dx, d eta/dy)
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
   double p_dynamic = 0;
