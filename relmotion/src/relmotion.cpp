@@ -291,6 +291,31 @@ void print_cases(const std::filesystem::path& study_path, std::ostream& os) {
                       c.published_incidents >= 0 ? std::to_string(c.published_incidents) : std::string("-"));
 }
 
+void write_table(const std::filesystem::path& study_path, const std::string& pattern, std::ostream& os) {
+  const std::string tag = "{case}";
+  if (pattern.find(tag) == std::string::npos)
+    throw BadInput("command line", "--pattern", "expected a path containing {case}, e.g. results/{case}/relmotion.h5");
+  const Study st = load_study(study_path);
+  const SeaStateTable tab = load_seastates(st.seastates_file);
+  os << "case,ship,sea_state,heading_deg,speed_kn,incidents,incident_rate_per_30min,events,max_exceedance_m,"
+        "selected,ssc423_incidents,ssc423_selected\n";
+  for (const auto& c : expand_study(st, tab)) {
+    std::string path = pattern;
+    for (size_t at; (at = path.find(tag)) != std::string::npos;) path.replace(at, tag.size(), c.name);
+    std::string ours = ",,,,";
+    if (std::filesystem::exists(path)) {
+      h5::Reader r(path, "greenwater.relmotion");
+      ours = fmt::format("{},{},{},{},{}", r.read_i32("/summary/incident_count").at(0),
+                         r.read_scalar("/summary/incident_rate_per_30min"), r.read_i32("/summary/event_count").at(0),
+                         r.read_scalar("/summary/max_exceedance"), int(r.read_u8("/summary/selected").at(0)));
+    }
+    const bool pub = c.published_incidents >= 0;
+    os << fmt::format("{},{},{},{},{},{},{},{}\n", c.name, c.ship, c.sea_state, c.heading_deg, c.speed_kn, ours,
+                      pub ? std::to_string(c.published_incidents) : std::string(),
+                      pub ? (c.published_incidents >= c.threshold_per_30min ? "1" : "0") : "");
+  }
+}
+
 int main_entry(int argc, char** argv) {
   StageApp s("relmotion",
               "Count deck-edge submergence events and green-water incidents in a greenwater.motion file");
@@ -310,10 +335,41 @@ int main_entry(int argc, char** argv) {
   std::string study;
   CLI::App* cases = s.app.add_subcommand("cases", "List the study's cases (tab-separated) for the pipeline");
   cases->add_option("--study", study, "study file, e.g. data/study.toml")->required();
+  std::string table_study, pattern, table_out;
+  CLI::App* table = s.app.add_subcommand("table", "Compare every case's incidents with SSC-423 Table 4 (CSV)");
+  table->add_option("--study", table_study, "study file, e.g. data/study.toml")->required();
+  table->add_option("--pattern", pattern, "relmotion file of a case, with {case}, e.g. results/{case}/relmotion.h5")
+      ->required();
+  table->add_option("--out", table_out, "CSV file (default: standard output)");
   s.app.require_subcommand(0, 1);
   return run_stage(s, argc, argv, [&]() -> int {
     if (cases->parsed()) {
       print_cases(study, std::cout);
+      return 0;
+    }
+    if (table->parsed()) {
+      if (table_out.empty()) {
+        write_table(table_study, pattern, std::cout);
+        return 0;
+      }
+      const std::string tmp = table_out + ".tmp";
+      {
+        std::ofstream f(tmp);
+        if (!f) throw IoError(table_out, "cannot write");
+        try {
+          write_table(table_study, pattern, f);
+        } catch (...) {
+          f.close();
+          std::filesystem::remove(tmp);
+          throw;
+        }
+        f.close();
+        if (!f) {
+          std::filesystem::remove(tmp);
+          throw IoError(table_out, "cannot write");
+        }
+      }
+      std::filesystem::rename(tmp, table_out);
       return 0;
     }
     if (motion.empty() || out.empty())

@@ -259,3 +259,37 @@ TEST(Relmotion, CasesListing) {
   EXPECT_EQ(lines, 1 + 54);
   EXPECT_NE(out.find("cg47_ss7_h150_u18\tcg47\t"), std::string::npos);
 }
+
+// `relmotion table`: our counts next to SSC-423 Table 4, per case of the study.
+TEST(Relmotion, TableAgainstTable4) {
+  const fs::path m = scratch("known.motion.h5");
+  write_motion(m, known());
+  const fs::path dir = scratch("table");
+  fs::remove_all(dir);
+  fs::create_directories(dir / "cg47_ss7_h150_u18");
+  ASSERT_EQ(run_cli({"--motion", m.string(), "--out", (dir / "cg47_ss7_h150_u18" / "relmotion.h5").string()}), 0);
+  const fs::path csv = dir / "table4.csv";
+  ASSERT_EQ(run_cli({"table", "--study", (fs::path(GW_SOURCE_DIR) / "data" / "study.toml").string(), "--pattern",
+                     (dir / "{case}" / "relmotion.h5").string(), "--out", csv.string()}),
+            0);
+  std::ifstream f(csv);
+  std::string line, hit;
+  int rows = 0;
+  while (std::getline(f, line)) {
+    ++rows;
+    if (line.rfind("cg47_ss7_h150_u18,", 0) == 0) hit = line;
+    if (line.rfind("cg47_ss7_h150_u10,", 0) == 0) {
+      EXPECT_EQ(line, "cg47_ss7_h150_u10,cg47,7,150,10,,,,,,15,1");  // not run here; Table 4: 15
+    }
+  }
+  EXPECT_EQ(rows, 1 + 54);
+  // 15 incidents from the prescribed file; SSC-423 Table 4 has 44 for this case.
+  EXPECT_EQ(hit.rfind("cg47_ss7_h150_u18,cg47,7,150,18,15,15.000", 0), 0u) << hit;
+  EXPECT_NE(hit.find(",44,1"), std::string::npos) << hit;
+  // A pattern without {case} is a usage error of the option value.
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run_cli({"table", "--study", (fs::path(GW_SOURCE_DIR) / "data" / "study.toml").string(), "--pattern",
+                     "x.h5"}),
+            static_cast<int>(gw::Exit::bad_input));
+  testing::internal::GetCapturedStderr();
+}

@@ -66,6 +66,11 @@ int run(const Options& o, Provenance prov);
 // `relmotion cases`: one tab-separated line per case of the study (with a header line).
 void print_cases(const std::filesystem::path& study, std::ostream& os);
 
+// `relmotion table`: one CSV row per study case comparing our incident counts (read from
+// pattern with "{case}" replaced by the case name) with SSC-423 Table 4. A case whose file
+// does not exist gets empty fields ("not run"); a broken file is a BadFile.
+void write_table(const std::filesystem::path& study, const std::string& pattern, std::ostream& os);
+
 // The whole command line (relmotion/main.cpp calls it; tests too): exit code as documented.
 int main_entry(int argc, char** argv);
 
