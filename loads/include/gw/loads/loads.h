@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,7 @@ Gpd fit_gpd_pwm(std::vector<double> excesses);
 // Excess with survival probability s (0 < s <= 1).
 double gpd_excess(const Gpd& g, double survival);
 // Most probable (modal) largest of N independent GPD peaks: survival (1 + xi) / (N + xi),
-// exact for the GPD (0 when N <= 1, the threshold itself).
+// exact for the GPD with xi > -1 (the end point sigma/|xi| for xi <= -1; 0 when N <= 1).
 double gpd_most_probable_max_excess(const Gpd& g, double n_peaks);
 
 struct PeakStats {
@@ -73,7 +74,8 @@ PressureSplit split_pressure(double p, double h, double a_y, double a_z, double 
 
 struct Options {
   std::filesystem::path deckflow;
-  std::filesystem::path motion;  // optional: submergence and accelerations when deckflow.h5 lacks them
+  std::filesystem::path motion;  // optional: submergence and accelerations (else deckflow.h5's copies, if any)
+  std::optional<double> speed_kn;  // ship speed for V_dyn / V_ship (else motion.h5's)
   std::filesystem::path out;
   std::filesystem::path csv;     // optional time-series CSV (SI)
   bool report_units = false;     // print tables in MN and atm on stdout
