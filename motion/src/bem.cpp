@@ -34,6 +34,7 @@ constexpr int parity[6] = {+1, -1, +1, -1, +1, -1};
 
 struct Source {
   Panel p;
+  QuadPoint centroid;
   std::vector<QuadPoint> fan, self;
 };
 
@@ -47,9 +48,10 @@ inline Eigen::Vector3cd grad_inc(const Vec3& x, double K, double omega, double g
 }
 
 // Wave part of G and of grad_x G integrated over rule points: 2K int W, 2K^2 int (W_X e_R + W e_z).
-inline void wave_integral(const std::vector<QuadPoint>& rule, const Vec3& x, double K, cd& g, Eigen::Vector3cd& grad,
+inline void wave_integral(const QuadPoint* rule, size_t n, const Vec3& x, double K, cd& g, Eigen::Vector3cd& grad,
                           bool want_grad) {
-  for (const auto& q : rule) {
+  for (size_t iq = 0; iq < n; ++iq) {
+    const QuadPoint& q = rule[iq];
     double dx = x.x() - q.p.x(), dy = x.y() - q.p.y();
     double R = std::sqrt(dx * dx + dy * dy);
     auto w = green::wave(K * R, K * (x.z() + q.p.z()));
@@ -148,6 +150,7 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
   if (sym)
     for (int j = 0; j < Nh; ++j) srcs[Nh + j].p = mirror_y(srcs[j].p);
   for (auto& s : srcs) {
+    s.centroid = {s.p.c, s.p.area};
     s.fan = rule_fan(s.p);
     s.self = rule_self(s.p);
   }
@@ -288,9 +291,10 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
           cd gwv(0.0);
           Eigen::Vector3cd gg = Eigen::Vector3cd::Zero();
           if (kind[k] == 0) {
-            wave_integral({{sj.p.c, sj.p.area}}, x, K, gwv, gg, want_grad);
+            wave_integral(&sj.centroid, 1, x, K, gwv, gg, want_grad);
           } else {
-            wave_integral(kind[k] == 2 ? sj.self : sj.fan, x, K, gwv, gg, want_grad);
+            const auto& rule = kind[k] == 2 ? sj.self : sj.fan;
+            wave_integral(rule.data(), rule.size(), x, K, gwv, gg, want_grad);
           }
           fs[h] = P[k] + Pi[k] + gwv;
           // d_z of the wave part contains 2K/r', integrated exactly through Pi.
