@@ -5,6 +5,7 @@
 namespace gw {
 
 void setup_logging(const std::string& tool, int verbosity) {
+  spdlog::drop(tool);  // tests call stage run() functions more than once per process
   auto logger = spdlog::stderr_color_mt(tool);
   spdlog::set_default_logger(logger);
   spdlog::set_pattern("[%H:%M:%S.%e] [%n] [%^%l%$] %v");

@@ -15,6 +15,42 @@ static fs::path tmpdir() {
   return d;
 }
 
+// Writes every required dataset of the writer's schema with filler data: symbolic dims
+// become 2, "{group}" becomes "deck". Keeps these tests independent of what the stages'
+// schemas grow to contain.
+static void fill_required(gw::h5::Writer& w) {
+  for (const auto& d : w.file_schema().datasets) {
+    if (d.optional) continue;
+    std::string path = d.path;
+    for (size_t b; (b = path.find('{')) != std::string::npos;) path.replace(b, path.find('}', b) - b + 1, "deck");
+    bool exists = true;
+    for (size_t q = 1; exists && q != std::string::npos; q = path.find('/', q + 1))
+      exists = H5Lexists(w.file(), path.substr(0, path.find('/', q + 1)).c_str(), H5P_DEFAULT) > 0;
+    if (exists) continue;  // written by the test itself
+    gw::h5::Dims dims;
+    if (d.dims != "scalar") {
+      std::string t = d.dims.substr(1, d.dims.size() - 2);
+      size_t pos = 0;
+      while (pos <= t.size()) {
+        size_t c = t.find(',', pos);
+        std::string tok = t.substr(pos, c == std::string::npos ? std::string::npos : c - pos);
+        tok.erase(0, tok.find_first_not_of(' '));
+        dims.push_back(!tok.empty() && std::isdigit(static_cast<unsigned char>(tok[0])) ? std::stoul(tok) : 2);
+        if (c == std::string::npos) break;
+        pos = c + 1;
+      }
+    }
+    size_t n = 1;
+    for (auto x : dims) n *= x;
+    if (d.type == "f64") { std::vector<double> v(n, 1.0); w.write(path, v.data(), dims); }
+    else if (d.type == "f32") { std::vector<float> v(n, 1.0f); w.write(path, v.data(), dims); }
+    else if (d.type == "i32") { std::vector<int32_t> v(n, 1); w.write(path, v.data(), dims); }
+    else if (d.type == "i64") { std::vector<int64_t> v(n, 1); w.write(path, v.data(), dims); }
+    else if (d.type == "u8") { std::vector<uint8_t> v(n, 1); w.write(path, v.data(), dims); }
+    else if (d.type == "str") w.write(path, std::vector<std::string>(n, "x"));
+  }
+}
+
 static gw::Provenance prov() {
   auto p = gw::Provenance::make("test", "unit_h5");
   return p;
@@ -25,17 +61,7 @@ TEST(H5, RoundTripAndAttributes) {
   fs::remove(f);
   {
     gw::h5::Writer w(f, "greenwater.hydro", prov());
-    std::vector<double> om = {0.5, 1.0};
-    w.write("/omega", om);
-    std::vector<double> hd = {3.14159};
-    w.write("/heading", hd);
-    std::vector<double> a(2 * 36, 1.0);
-    w.write("/added_mass", a.data(), {2, 6, 6});
-    w.write("/radiation_damping", a.data(), {2, 6, 6});
-    w.write("/added_mass_inf", a.data(), {6, 6});
-    std::vector<double> x(12, 2.0);
-    w.write("/excitation_re", x.data(), {1, 2, 6});
-    w.write("/excitation_im", x.data(), {1, 2, 6});
+    fill_required(w);
     EXPECT_TRUE(fs::exists(f.string() + ".tmp"));
     EXPECT_FALSE(fs::exists(f));
     w.commit();
@@ -46,6 +72,7 @@ TEST(H5, RoundTripAndAttributes) {
   gw::h5::Dims d;
   auto am = r.read_f64("/added_mass", &d, 3);
   EXPECT_EQ(d, (gw::h5::Dims{2, 6, 6}));
+  EXPECT_EQ(am, std::vector<double>(72, 1.0));
   EXPECT_EQ(r.attr_string("/omega", "units"), "rad/s");
   EXPECT_EQ(r.attr_string("/", "tool"), "test");
   EXPECT_EQ(r.attr_string("/", "schema"), "greenwater.hydro");
@@ -79,11 +106,7 @@ TEST(H5, WrongSchemaNamesRebuildTarget) {
   fs::path f = tmpdir() / "rao_as_hydro.h5";
   {
     gw::h5::Writer w(f, "greenwater.rao", prov());
-    for (auto p : {"/omega", "/heading"}) w.write(p, std::vector<double>{1.0});
-    std::vector<double> v(6, 0.0);
-    w.write("/omega_e", v.data(), {1, 1});
-    w.write("/rao_re", v.data(), {1, 1, 6});
-    w.write("/rao_im", v.data(), {1, 1, 6});
+    fill_required(w);
     w.commit();
   }
   try {
@@ -105,13 +128,15 @@ TEST(H5, TruncatedAndForeignFiles) {
   // A real file cut short.
   fs::path good = tmpdir() / "whole.h5";
   {
-    gw::h5::Writer w(good, "greenwater.rao", prov());
-    std::vector<double> v(6000, 1.0);
-    w.write("/omega", v.data(), {1000});
-    w.write("/heading", std::vector<double>{1.0});
-    w.write("/omega_e", v.data(), {1, 1000});
-    w.write("/rao_re", v.data(), {1, 1000, 6});
-    w.write("/rao_im", v.data(), {1, 1000, 6});
+    gw::h5::Writer w(good, "greenwater.motion", prov());
+    gw::h5::Dims big = {20000, 3};
+    std::vector<double> v(60000, 1.0);
+    w.write("/body/position", v.data(), big);  // large enough that a third of the file cuts it
+    for (const auto& d : w.file_schema().datasets)
+      if (d.path == "/body/position") {
+        EXPECT_FALSE(d.optional);
+      }
+    fill_required(w);
     w.commit();
   }
   fs::path cut = tmpdir() / "cut.h5";
@@ -119,8 +144,8 @@ TEST(H5, TruncatedAndForeignFiles) {
   fs::resize_file(cut, fs::file_size(cut) / 3);
   EXPECT_THROW(
       {
-        gw::h5::Reader r(cut, "greenwater.rao");
-        r.read_f64("/rao_im");
+        gw::h5::Reader r(cut, "greenwater.motion");
+        r.read_f64("/body/position");
       },
       gw::BadFile);
 }
