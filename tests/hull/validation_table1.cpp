@@ -72,3 +72,18 @@ TEST(HullTable1, MotionHydrostaticsPrintsEveryRow) {
   EXPECT_NE(s.find("all targets met"), std::string::npos) << s;
   EXPECT_NE(s.find("origin"), std::string::npos);
 }
+
+// Small-angle stability: dGZ/dphi at phi = 0 equals GM = KB + BMT - KG (metacentric theory), so
+// the heeled integration (clipping, free sinkage) and the upright waterplane inertia must agree.
+// At 0.05 deg the nonlinear terms are below 0.2 % for these hulls; tolerance 0.5 %.
+TEST(HullTable1, SmallAngleGZSlopeIsGM) {
+  for (const char* n : {"uscg378", "cg47", "container"}) {
+    Ship s = load_ship(ship_path(n));
+    Mesh m = ship_hull_mesh(s);
+    Hydrostatics hs = hydrostatics(m);
+    const double gm = hs.cob.z() + hs.bmt - s.table1.VCG;
+    const double phi = 0.05 * M_PI / 180;
+    Righting r = righting_arm(m, s.mass.cog, phi);
+    EXPECT_NEAR(r.gz / std::sin(phi), gm, 0.005 * gm) << n;
+  }
+}
