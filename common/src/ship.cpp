@@ -135,6 +135,12 @@ Ship load_ship(const std::filesystem::path& path) {
     } else if (f.draft < t1.T) {
       h.fail("hull_draft_m", "equal to table1.draft_m unless a [hull.dome] reaches the maximum draught");
     }
+    if (f.dome) {
+      // The dome's top (z = -draft/2) must stay inside the hull, or the section would pinch.
+      for (double xq = f.dome_x - 0.5 * f.dome_length; xq <= f.dome_x + 0.5 * f.dome_length; xq += 0.01 * f.dome_length)
+        if (hull_keel_depth(f, xq) < 0.5 * f.draft)
+          h.table("form").fail("forefoot", "a forefoot ending forward of the sonar dome (keel depth >= hull_draft_m/2 over it)");
+    }
     if (h.has("mesh_file")) {
       std::filesystem::path mf = h.string("mesh_file");
       if (mf.is_relative()) mf = path.parent_path() / mf;

@@ -173,6 +173,9 @@ TEST(HullShip, BadInput) {
   // hull draught deeper than Table 1's maximum
   m = bad_input_message([&] { load_ship(edited("cg47", "hull_draft_m = 6.7", "hull_draft_m = 12.0", "deep.toml")); });
   EXPECT_NE(m.find("hull.hull_draft_m"), std::string::npos) << m;
+  // a forefoot cut away under the sonar dome
+  m = bad_input_message([&] { load_ship(edited("cg47", "forefoot = [0-9.]+", "forefoot = 0.2", "forefoot.toml")); });
+  EXPECT_NE(m.find("hull.form.forefoot"), std::string::npos) << m;
   // bow lower than midships freeboard
   m = bad_input_message([&] { load_ship(edited("uscg378", "bow_height_m = 7.3", "bow_height_m = 2.0", "lowbow.toml")); });
   EXPECT_NE(m.find("bow_height_m"), std::string::npos) << m;
