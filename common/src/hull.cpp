@@ -28,13 +28,14 @@ double section_m(const HullForm& h, double x) {
   double u = clamp01((h.wp_x_max - x) / (h.wp_x_max + L2));
   return h.sec_m_aft + (h.sec_m_mid - h.sec_m_aft) * (1 - std::pow(u, h.sec_blend));
 }
-// Dome: half ellipsoid centred at (dome_x, 0, -draft/2), semi-axes (length/2, width/2, c) with
-// its bottom at -(draft + dome_depth); its upper part lies inside the hull.
-double dome_c(const HullForm& h) { return h.draft + h.dome_depth - 0.5 * h.draft; }
+// Dome: ellipsoid centred on the keel line (dome_x, 0, -draft), semi-axes (length/2, width/2,
+// dome_depth): its lower half hangs below the keel to -(draft + dome_depth), its upper half
+// lies (mostly) inside the hull, and the section is the union of the two.
+double dome_c(const HullForm& h) { return h.dome_depth; }
 double dome_half_breadth(const HullForm& h, double x, double z) {
   if (!h.dome) return 0.0;
   const double a = 0.5 * h.dome_length, c = dome_c(h);
-  const double zc = -0.5 * h.draft;
+  const double zc = -h.draft;
   double r = 1 - std::pow((x - h.dome_x) / a, 2) - std::pow((z - zc) / c, 2);
   return r > 0 ? 0.5 * h.dome_width * std::sqrt(r) : 0.0;
 }
@@ -42,7 +43,7 @@ double dome_bottom(const HullForm& h, double x) {
   if (!h.dome) return 0.0;
   const double a = 0.5 * h.dome_length;
   double r = 1 - std::pow((x - h.dome_x) / a, 2);
-  return r > 0 ? -0.5 * h.draft - dome_c(h) * std::sqrt(r) : 0.0;
+  return r > 0 ? -h.draft - dome_c(h) * std::sqrt(r) : 0.0;
 }
 }  // namespace
 
@@ -419,8 +420,10 @@ double lm_fit(HullForm& h, const Table1& t, const HullMeshOptions& o, std::vecto
       {&HullForm::run, 0.05, 0.5, "run"},
       {&HullForm::forefoot, 0.01, 0.2, "forefoot"},
   };
-  // CG47-type domes need the hull keel under the dome (see validate()): keep the forefoot short.
-  if (h.dome) ps.back().hi = std::min(ps.back().hi, 0.9 * (0.5 * L - (h.dome_x + 0.5 * h.dome_length)) / L + 0.01);
+  // A dome needs the full keel depth over its length (load_ship checks it): keep the forefoot
+  // forward of the dome.
+  if (h.dome)
+    ps.back().hi = std::max(ps.back().lo, std::min(ps.back().hi, 0.95 * (0.5 * L - (h.dome_x + 0.5 * h.dome_length)) / L));
   // Residuals scaled by their tolerance (a residual of 1 = at the acceptance limit / 4).
   const double xo = t.x_origin_m;
   auto residuals = [&](const HullForm& hf) {

@@ -136,10 +136,13 @@ Ship load_ship(const std::filesystem::path& path) {
       h.fail("hull_draft_m", "equal to table1.draft_m unless a [hull.dome] reaches the maximum draught");
     }
     if (f.dome) {
-      // The dome's top (z = -draft/2) must stay inside the hull, or the section would pinch.
-      for (double xq = f.dome_x - 0.5 * f.dome_length; xq <= f.dome_x + 0.5 * f.dome_length; xq += 0.01 * f.dome_length)
-        if (hull_keel_depth(f, xq) < 0.5 * f.draft)
-          h.table("form").fail("forefoot", "a forefoot ending forward of the sonar dome (keel depth >= hull_draft_m/2 over it)");
+      // The dome sits on the keel line: the keel must be at full draught over its length, or the
+      // section would pinch between hull and dome.
+      for (int k = 0; k <= 100; ++k) {
+        const double xq = f.dome_x - 0.5 * f.dome_length + f.dome_length * k / 100.0;
+        if (hull_keel_depth(f, xq) < f.draft - 1e-9)
+          h.table("form").fail("forefoot", "a forefoot starting forward of the sonar dome (full keel depth over it)");
+      }
     }
     if (h.has("mesh_file")) {
       std::filesystem::path mf = h.string("mesh_file");
