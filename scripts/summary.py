@@ -73,8 +73,13 @@ RELMOTION_DATASETS = [
 ]
 LOADS_DATASETS = [
     "/time", "/surface_names", "/surfaces/{group}/normal_force", "/surfaces/{group}/force_vector",
-    "/surfaces/{group}/max_pressure",
+    "/surfaces/{group}/max_pressure", "/surfaces/{group}/at_max_pressure/time",
+    "/surfaces/{group}/at_max_pressure/pressure", "/surfaces/{group}/at_max_pressure/submergence",
+    "/surfaces/{group}/at_max_pressure/acceleration", "/surfaces/{group}/at_max_pressure/hydrostatic",
+    "/surfaces/{group}/at_max_pressure/inertial", "/surfaces/{group}/at_max_pressure/hydrodynamic",
+    "/surfaces/{group}/at_max_pressure/v_dyn", "/surfaces/{group}/at_max_pressure/v_dyn_over_v_ship",
 ]
+SPLIT = ["pressure", "submergence", "hydrostatic", "inertial", "hydrodynamic", "v_dyn"]  # + acceleration
 STRUCTCHECK_DATASETS = [
     "/pressure", "/plate_stress", "/member_names", "/members/{member}/stress", "/members/{member}/pass",
     "/members/{member}/allowable", "/members/{member}/moment", "/members/{member}/stress_flange",
@@ -364,10 +369,17 @@ def read_loads(path):
             sj, aj = signed_at(fv, j)
             groups[g] = {"force_n": float(nf[i]), "force_sign": si, "force_axis": ai, "force_time": float(t[i]),
                          "pressure_pa": float(mp[j]), "pressure_sign": sj, "pressure_axis": aj,
-                         "pressure_time": float(t[j])}
+                         "pressure_time": float(t[j]), "split": None}
+            a = b + "at_max_pressure/"
+            if f.has(a + "pressure"):  # optional: the §4.1 split at the record maximum
+                sp = {k: f.scalar(a + k) for k in SPLIT}
+                sp["acceleration"] = f.array(a + "acceleration", shape=(3,))
+                sp["v_dyn_over_v_ship"] = f.scalar(a + "v_dyn_over_v_ship") if f.has(a + "v_dyn_over_v_ship") else None
+                groups[g]["split"] = sp
+        g_attr = f.f.attrs.get("g")
     finally:
         f.close()
-    return {"groups": groups, "file": f}
+    return {"groups": groups, "file": f, "g": float(g_attr) if g_attr is not None else None}
 
 
 def read_structcheck(path):
@@ -589,6 +601,40 @@ class Summary:
                 return ms
         return [g]
 
+    # -- §4.1 split --
+    def split_cells(self, ship):
+        """(label, case, column, group) of our largest pressure among the listed cases, and, for the
+        report's ship, of the report's §4.1 case."""
+        best = None
+        for c in self.listed_cases(ship, "table6"):
+            for col in self.ref["columns"]:
+                val, g = self.column_value(c, col, "pressure")
+                if val is not None and (best is None or abs(val) > abs(best[0])):
+                    best = (val, c, col, g)
+        out = []
+        if best:
+            out.append(("ours at our largest pressure", best[1], best[2], best[3]))
+        s41 = self.ref["raw"].get("section41")
+        if s41 and self.ref["labels"][ship] == s41["ship"]:
+            key = (float(s41["heading_deg"]), float(s41["speed_kn"]), int(s41["sea_state"]))
+            c = next((c for c in self.cases if c["ship"] == ship and c["key"] == key), None)
+            if c is not None:
+                val, g = self.column_value(c, s41["column"], "pressure")
+                if val is not None and not (best and best[1] is c and best[2] == s41["column"]):
+                    out.append(("ours at the report's case", c, s41["column"], g))
+        return out
+
+    def split_values(self, c, g):
+        sp = c["loads"]["groups"][g]["split"]
+        if sp is None:
+            return None
+        atm = self.ref["atm_pa"]
+        gg = c["loads"]["g"]
+        acc = sp["acceleration"]
+        return [sp["pressure"] / atm, sp["submergence"], acc[2] / gg if gg else None, acc[1] / gg if gg else None,
+                sp["hydrostatic"] / atm, sp["inertial"] / atm, sp["hydrodynamic"] / atm, sp["v_dyn"],
+                sp["v_dyn_over_v_ship"]]
+
     # -- Table 7 --
     def t7_rows(self, ship):
         lab = self.ref["labels"][ship]
@@ -649,7 +695,7 @@ class Summary:
         if self.gaps:
             w(f"**Incomplete inputs ({len(self.gaps)}):** listed under [Missing inputs](#missing-inputs).\n\n")
 
-        t4csv, t5csv, t6csv, t7csv = [], [], [], []
+        t4csv, t5csv, t6csv, t7csv, split_csv = [], [], [], [], []
         for ship in self.study["ships"]:
             lab = ref["labels"][ship]
             w(f"## {ship} (report: {lab})\n\n")
@@ -709,6 +755,41 @@ class Summary:
                     body.append(line)
                 w(md_table(header, body))
                 w("\n")
+            # §4.1 split of the largest pressure
+            cells = self.split_cells(ship)
+            if cells:
+                s41 = ref["raw"].get("section41")
+                is_ref = bool(s41 and s41["ship"] == lab)
+                qn = ["P, atm", "submergence h, m", "a_z, g", "a_y, g", "hydrostatic ρgh, atm",
+                      "inertial ρh(a_y²+a_z²)^½, atm", "hydrodynamic, atm", "v_dyn, m/s", "v_dyn / v_ship"]
+                qk = ["pressure_atm", "submergence_m", "a_z_g", "a_y_g", "hydrostatic_atm", "inertial_atm",
+                      "hydrodynamic_atm", "v_dyn_ms", "v_dyn_over_v_ship"]
+                w(f"### SSC-423 §4.1 components of the largest pressure — {ship}\n\n")
+                header = ["quantity"]
+                cols_v = []
+                for what, c, col, g in cells:
+                    h, u, ss = c["key"]
+                    header.append(f"{what}: {name_number(h)}/{name_number(u)}/SS{ss} {col} (`{g}`)")
+                    cols_v.append(self.split_values(c, g))
+                if is_ref:
+                    header.append(f"report: {s41['heading_deg']}/{s41['speed_kn']}/SS{s41['sea_state']} "
+                                  f"{s41['column']}")
+                body = []
+                for i, q in enumerate(qn):
+                    line = [q]
+                    for (what, c, col, g), v in zip(cells, cols_v):
+                        x = None if v is None else v[i]
+                        line.append("absent" if v is None else "-" if x is None else f"{x:.3f}" if i != 7 else f"{x:.2f}")
+                        split_csv.append([ship, c["name"], col, g, what, qk[i], "" if x is None else f"{x:.6g}",
+                                          s41[qk[i]] if is_ref else ""])
+                    if is_ref:
+                        line.append(s41[qk[i]])
+                    body.append(line)
+                w(md_table(header, body))
+                w("\nAt the time of the record maximum of the group's largest panel pressure (loads.h5 "
+                  "`at_max_pressure`, optional: `absent` when not written); accelerations in body axes over the "
+                  "file's g; the inertial term as the report's, ρ h (a_y² + a_z²)^½.\n\n")
+
             # Table 7
             t7 = self.t7_rows(ship)
             if t7:
@@ -822,6 +903,7 @@ class Summary:
                             "ours_selected", "in_report"], t6csv),
             "table7.csv": (["case", "heading_deg", "speed_kn", "sea_state", "quantity", "ours", "ours_exceeds_yield",
                             "report", "report_exceeds_yield", "report_row_as_printed", "surface"], t7csv),
+            "section41.csv": (["ship", "case", "column", "surface", "where", "quantity", "ours", "report"], split_csv),
         }
         for name, (hdr, rows) in files.items():
             with open(os.path.join(outdir, name), "w", newline="") as f:
@@ -992,7 +1074,7 @@ _NORMALS = {"deck": (0, 0, 1), "bulwark_port": (0, -1, 0), "bulwark_stbd": (0, 1
             "house_side_port": (0, 1, 0)}
 
 
-def _write_loads(path, groups, schema="greenwater.loads"):
+def _write_loads(path, groups, schema="greenwater.loads", split=None):
     """groups: {name: (max normal force N, max pressure Pa)}; the records are a bump of that height."""
     import h5py
     os.makedirs(os.path.dirname(path), exist_ok=True)
@@ -1010,7 +1092,19 @@ def _write_loads(path, groups, schema="greenwater.loads"):
             f[f"surfaces/{g}/normal_force"] = nf
             f[f"surfaces/{g}/force_vector"] = -nf[:, None] * n[None, :]
             f[f"surfaces/{g}/max_pressure"] = pmax * bump
+            if split and g in split:  # h, a_y, a_z: the §4.1 split of pmax, as loads computes it
+                h, ay, az = split[g]
+                a = f"surfaces/{g}/at_max_pressure/"
+                hs, ine = 1025 * 9.81 * h, 1025 * h * math.hypot(ay, az)
+                f[a + "time"], f[a + "pressure"], f[a + "submergence"] = 7.0, pmax, h
+                f[a + "panel"] = np.int32(0)
+                f[a + "acceleration"] = np.array([0.0, ay, az])
+                f[a + "hydrostatic"], f[a + "inertial"], f[a + "hydrodynamic"] = hs, ine, pmax - hs - ine
+                f[a + "v_dyn"] = math.sqrt(2 * (pmax - hs - ine) / 1025)
+                f[a + "v_dyn_over_v_ship"] = math.sqrt(2 * (pmax - hs - ine) / 1025) / 9.26
         f.attrs["speed_ms"] = 9.26
+        f.attrs["g"] = 9.81
+        f.attrs["rho"] = 1025.0
 
 
 def _write_structcheck(path, p_pa, surface="bulwark_stbd"):
@@ -1072,7 +1166,8 @@ def self_test():
               "cg47_ss7_h180_u10": (1.0e4, 1.0e3, 0.0, 0.0), "cg47_ss7_h180_u18": (1.5e6, 9.0e4, 1.0e5, 2.0e4)}
         for c, (fd, pd, fb, pb) in cg.items():
             _write_loads(os.path.join(runs, c, "loads.h5"),
-                         {"deck": (fd, pd), "bulwark_port": (0.5 * fb, 0.4 * pb), "bulwark_stbd": (fb, pb)})
+                         {"deck": (fd, pd), "bulwark_port": (0.5 * fb, 0.4 * pb), "bulwark_stbd": (fb, pb)},
+                         split={"bulwark_stbd": (4.0, 1.2 * 9.81, 0.9 * 9.81)} if c == "cg47_ss7_h150_u18" else None)
             if c != "cg47_ss7_h180_u10":
                 _write_structcheck(os.path.join(runs, c, "structcheck.h5"), pb)
         # uscg378: deck, bulkhead and house side, no bulwark; 180/10 loads.h5 missing.
@@ -1138,6 +1233,15 @@ def self_test():
             check("cg47_ss7_h180_u18" in p and p["cg47_ss7_h180_u18"]["report"] == "",
                   "table7: 180/18 (selected by us; no bulwark pressure in the report) should be listed, n/l")
 
+            sp = {(r["case"], r["quantity"]): r for r in read_csv(os.path.join(out, "section41.csv"))}
+            hd = (1.5e6 - 1025 * 9.81 * 4.0 - 1025 * 4.0 * math.hypot(1.2 * 9.81, 0.9 * 9.81)) / 1.01e5
+            r = sp.get(("cg47_ss7_h150_u18", "hydrodynamic_atm"), {})
+            check(r.get("ours") == f"{hd:.6g}" and r.get("report") == "14.443", f"section41 hydrodynamic: {r}")
+            r = sp.get(("cg47_ss7_h150_u18", "a_y_g"), {})
+            check(r.get("ours") == "1.2" and r.get("report") == "1.25", f"section41 a_y: {r}")
+            r = next((r for (c, q), r in sp.items() if c.startswith("uscg378") and q == "pressure_atm"), {})
+            check(r.get("ours") == "" and r.get("surface") == "house_side_port" and r.get("report") == "",
+                  f"section41 378 without at_max_pressure: {r}")
             with open(os.path.join(out, "summary.md")) as f:
                 md = f.read()
             for s in ("1 atm = 101000 Pa", "**40** / **44**", "3 ▓", "uscg378/hydrostatics.txt` absent",
