@@ -9,9 +9,12 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "gw/units.h"
 
 namespace gw::sea {
 
@@ -96,7 +99,7 @@ enum class Amplitudes {
 
 struct SeaParams {
   SpectrumParams spectrum;
-  double heading_rad = 3.141592653589793;  // mean wave direction beta (pi = head seas)
+  double heading_rad = gw::units::pi;     // mean wave direction beta (pi = head seas)
   double spreading_s = 0;                  // cos-2s exponent; 0 = long-crested
   int n_components = 200;
   Bins bins = Bins::equal_energy;
@@ -107,6 +110,9 @@ struct SeaParams {
   double speed_ms = 0;  // mean forward speed U of the seakeeping frame (along earth +x)
   uint64_t seed = 1;
 };
+
+// "key = value" lines of every parameter (for Provenance::resolved_inputs and logs).
+std::string describe(const SeaParams& p);
 
 struct Component {
   double omega = 0;      // rad/s, absolute (earth-frame) frequency
@@ -130,6 +136,7 @@ struct Kinematics {
   double eta = 0;          // free-surface elevation above the calm level at (x, y)
   double deta_dt = 0;      // d eta / dt at the earth-fixed point
   double deta_dt_frame = 0;  // d eta / dt following the frame point (= deta_dt for earth)
+  Eigen::Vector2d slope = Eigen::Vector2d::Zero();  // (d eta/dx, d eta/dy)
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
   double p_dynamic = 0;
@@ -158,6 +165,30 @@ class Sea {
   std::vector<Component> c_;
   std::vector<double> kx_, ky_;  // k cos(direction), k sin(direction)
   double band_lo_ = 0, band_hi_ = 0;
+};
+
+// A set of points fixed in one frame (e.g. panel centroids at their mean position in the
+// seakeeping frame): the spatial phase k.x + eps and the depth functions of every
+// (point, component) are computed once, so a time costs 2 N transcendental calls plus
+// O(N n_points) multiply-adds: cos(A - w t) = cos A cos wt + sin A sin wt. Results equal
+// Sea::evaluate to round-off (not bit for bit); the same inputs give the same bits.
+class FixedPoints {
+ public:
+  FixedPoints(const Sea& sea, std::vector<Eigen::Vector3d> points, Frame f = Frame::seakeeping,
+              double rho = 1025.0);
+  size_t size() const { return pts_.size(); }
+  const std::vector<Eigen::Vector3d>& points() const { return pts_; }
+  void elevation(double t, double* out) const;    // out[size()]
+  void evaluate(double t, Kinematics* out) const;  // out[size()]
+
+ private:
+  const Sea* sea_;
+  std::vector<Eigen::Vector3d> pts_;
+  Frame frame_;
+  double rho_;
+  size_t nc_;
+  std::vector<double> cs_, sn_, zu_, zw_, zp_;  // [n_point * n_component]
+  std::vector<double> ex_, ey_;                 // [n_component] direction cosines
 };
 
 }  // namespace gw::sea
