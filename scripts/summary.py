@@ -1320,6 +1320,19 @@ def self_test():
         v = num(ref["t4"].get((lab, ss, h, u), ""))
         check(v is not None and v >= ref["t4_threshold"], f"Table 5 row {lab} {h}/{u}/{ss}: Table 4 has {v}")
 
+    # data/study.toml's own copy of Table 4 (ssc423_table4_incidents, in case order) agrees with ours.
+    sp = os.path.join(SOURCE_DIR, "data", "study.toml")
+    if os.path.exists(sp):
+        st, raw = load_study(sp), load_toml(sp, "study")
+        for sh in raw.get("ship", []):
+            copy = sh.get("ssc423_table4_incidents")
+            if copy is None:
+                continue
+            cs = [c for c in st["cases"] if c["ship"] == sh["name"]]
+            mine = [num(ref["t4"].get((ref["labels"][c["ship"]], c["sea_state"], c["heading_deg"], c["speed_kn"]), ""))
+                    for c in cs]
+            check([float(v) for v in copy] == mine, f"{sp}: {sh['name']}.ssc423_table4_incidents {copy} != {mine}")
+
     # Every dataset read exists under its schema in docs/file-formats.md (when documented there).
     doc = os.path.join(SOURCE_DIR, "docs", "file-formats.md")
     if os.path.exists(doc):
