@@ -308,10 +308,12 @@ def match_table7(ref):
     notes = []
     for r in ref["t7_rows"]:
         p_mpa = num(r["cells"][0])
+        digits = r["cells"][0].split(".")[1] if "." in r["cells"][0] else ""
+        tol = 0.5 * 10.0 ** (-len(digits)) * (1 + 1e-9)  # half a unit of the printed last digit
         cands = []
         for (lab, ss, h, u), cells in ref["table6"].items():
             v = num(cells.get("Bulwark", "-"))
-            if lab == ref["t7_ship"] and v is not None and abs(abs(v) * ref["atm_pa"] / 1e6 - p_mpa) <= 0.0005 + 1e-9:
+            if lab == ref["t7_ship"] and v is not None and abs(abs(v) * ref["atm_pa"] / 1e6 - p_mpa) <= tol:
                 cands.append((h, u, ss))
         r["matched"] = cands[0] if len(cands) == 1 else r["printed"]
         if len(cands) != 1:
