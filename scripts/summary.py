@@ -470,6 +470,9 @@ class Summary:
         self.cases = self.study["cases"]
         for c in self.cases:
             self.read_case(c)
+        if not any(c["rel"] or c["loads"] for c in self.cases):
+            raise BadFile(runs, f"no relmotion.h5 or loads.h5 for any of the {len(self.cases)} cases of "
+                                f"{study_path}", "make -f Makefile.pipeline all-cases")
         self.hydrostatics = {s: self.read_hydrostatics(s) for s in self.study["ships"]}
 
     def note_input(self, path, f):
@@ -1303,6 +1306,9 @@ def self_test():
         code, err = call(["--runs", runs, "--study", bs, "--out", os.path.join(tmp, "bad_s"), "-q"])
         check(code == EXIT_BAD_INPUT and "submergence_threshold_per_30min: missing key" in err and bs in err,
               f"bad study: exit {code}, {err!r}")
+        # A runs directory without any case file is refused.
+        code, err = call(["--runs", os.path.join(tmp, "empty"), "--study", study, "--out", os.path.join(tmp, "e"), "-q"])
+        check(code == EXIT_BAD_FILE and "make -f Makefile.pipeline all-cases" in err, f"empty runs: {code} {err!r}")
         # A cases.mk that disagrees with the study is refused.
         with open(os.path.join(runs, "cases.mk"), "w") as f:
             f.write("CASES := cg47_ss7_h150_u10\n")
