@@ -700,6 +700,29 @@ class Summary:
         if self.gaps:
             w(f"**Incomplete inputs ({len(self.gaps)}):** listed under [Missing inputs](#missing-inputs).\n\n")
 
+        # Table 4 in the report's own layout: its rows, one column per ship, every cell ours / report.
+        w(f"## {ref['raw']['table4']['caption']} (the report's layout, all ships)\n\n")
+        labs = ref["raw"]["table4"]["columns"]
+        by_label = {}
+        for c in self.cases:
+            by_label[(c["label"],) + c["key"]] = c
+        header = ["Speed, knots", "Heading, Degrees", "Sea State"] + [f"{lab} ours / report" for lab in labs]
+        body, seen = [], set()
+        keys = [(float(r[0]), float(r[1]), int(r[2])) for r in ref["raw"]["table4"]["rows"]]
+        keys += sorted({(c["speed_kn"], c["heading_deg"], c["sea_state"]) for c in self.cases} - set(keys),
+                       key=lambda k: (k[2], k[1], k[0]))
+        for u, h, ss in keys:
+            line = [name_number(u), name_number(h), ss]
+            for lab in labs:
+                c = by_label.get((lab, h, u, ss))
+                rcell = ref["t4"].get((lab, ss, h, u))
+                o = "░" if c is None else (mark_ours(c["rel"]) if c["rel"] else "absent")
+                r = "n/a" if rcell is None else mark_report(rcell, ref["t4_threshold"])[0]
+                line.append(f"{o} / {r}")
+            body.append(line)
+        w(md_table(header, body))
+        w("\n`░` on our side: the case is not in our study.\n\n")
+
         t4csv, t5csv, t6csv, t7csv, split_csv = [], [], [], [], []
         for ship in self.study["ships"]:
             lab = ref["labels"][ship]
@@ -1249,6 +1272,8 @@ def self_test():
                   f"section41 378 without at_max_pressure: {r}")
             with open(os.path.join(out, "summary.md")) as f:
                 md = f.read()
+            check("| 18 | 150 | 7 | **11** / **12** | **40** / **44** | ░ / 0 ▓ |" in md,
+                  "summary.md: Table 4 in the report's layout lacks the 18 kn / 150 deg / SS7 row")
             for s in ("1 atm = 101000 Pa", "**40** / **44**", "3 ▓", "uscg378/hydrostatics.txt` absent",
                       "uscg378_ss7_h180_u10/loads.h5` absent", "make -f Makefile.pipeline loads",
                       "structcheck.h5` absent", "selftest-1", "shifted by one row", "S m^2 3263.7"):
