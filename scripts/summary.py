@@ -707,7 +707,7 @@ class Summary:
         for c in self.cases:
             by_label[(c["label"],) + c["key"]] = c
         header = ["Speed, knots", "Heading, Degrees", "Sea State"] + [f"{lab} ours / report" for lab in labs]
-        body, seen = [], set()
+        body = []
         keys = [(float(r[0]), float(r[1]), int(r[2])) for r in ref["raw"]["table4"]["rows"]]
         keys += sorted({(c["speed_kn"], c["heading_deg"], c["sea_state"]) for c in self.cases} - set(keys),
                        key=lambda k: (k[2], k[1], k[0]))
