@@ -135,6 +135,15 @@ Ship load_ship(const std::filesystem::path& path) {
     } else if (f.draft < t1.T) {
       h.fail("hull_draft_m", "equal to table1.draft_m unless a [hull.dome] reaches the maximum draught");
     }
+    if (f.dome) {
+      // The dome sits on the keel line: the keel must be at full draught over its length, or the
+      // section would pinch between hull and dome.
+      for (int k = 0; k <= 100; ++k) {
+        const double xq = f.dome_x - 0.5 * f.dome_length + f.dome_length * k / 100.0;
+        if (hull_keel_depth(f, xq) < f.draft - 1e-9)
+          h.table("form").fail("forefoot", "a forefoot starting forward of the sonar dome (full keel depth over it)");
+      }
+    }
     if (h.has("mesh_file")) {
       std::filesystem::path mf = h.string("mesh_file");
       if (mf.is_relative()) mf = path.parent_path() / mf;
