@@ -9,18 +9,17 @@
 #include "gw/motion/cli.h"
 #include "gw/motion/hydro_run.h"
 #include "gw/units.h"
-#if __has_include("gw/mesh_io.h")
+#include "gw/hull.h"
 #include "gw/mesh_io.h"
-#define GW_HAVE_MESH_IO 1
-#endif
+#include "gw/ship.h"
 
 namespace gw::motion::cli {
 
 namespace {
 struct HydroArgs {
-  std::string mesh, body, out, wamit, cog = "0,0,0", gyration = "0,0,0", ref = "0,0,0", headings = "180";
-  double mass = 0, rho = gw::units::rho_sea, omega_min = 0, omega_max = 0, lid_size = 2.0;
-  int n_omega = 0, threads = 0;
+  std::string mesh, body, ship, out, wamit, cog = "0,0,0", gyration = "0,0,0", ref = "0,0,0", headings = "180";
+  double mass = 0, rho = gw::units::rho_sea, omega_min = 0, omega_max = 0, lid_size = 2.0, lid_inset = 1.0;
+  int n_omega = 0, threads = 0, stations = 64, girth = 16;
   bool no_lid = false, no_symmetry = false;
 };
 
@@ -55,14 +54,17 @@ void add_hydro(gw::StageApp& s, std::function<int()>& action) {
   auto* src = c->add_option_group("body");
   src->add_option("--mesh", a->mesh, "wetted-surface (or closed hull) mesh, .gdf or .stl, body frame");
   src->add_option("--body", a->body, "analytic body: hemisphere:R:NT:NP or box:L:B:T:SIZE");
+  src->add_option("--ship", a->ship, "ship file (data/ships/*.toml): its hull mesh and mass properties");
+  c->add_option("--stations", a->stations, "ship hull mesh: stations along the waterline");
+  c->add_option("--girth", a->girth, "ship hull mesh: panels from keel to waterline");
   src->require_option(1);
   c->add_option("--mass", a->mass, "body mass in kg (0: rho x displaced volume)");
   c->add_option("--cog", a->cog, "centre of gravity X,Y,Z in m (body frame)");
   c->add_option("--gyration", a->gyration, "radii of gyration KXX,KYY,KZZ about the CoG in m");
   c->add_option("--rho", a->rho, "water density kg/m^3");
-  c->add_option("--omega-min", a->omega_min, "lowest frequency rad/s")->required();
-  c->add_option("--omega-max", a->omega_max, "highest frequency rad/s")->required();
-  c->add_option("--n-omega", a->n_omega, "number of equally spaced frequencies")->required();
+  auto* omin = c->add_option("--omega-min", a->omega_min, "lowest frequency rad/s");
+  auto* omax = c->add_option("--omega-max", a->omega_max, "highest frequency rad/s");
+  auto* nom = c->add_option("--n-omega", a->n_omega, "number of equally spaced frequencies");
   c->add_option("--headings-deg", a->headings, "wave headings in degrees, comma-separated (180 = head seas)");
   c->add_option("--ref", a->ref, "reference point X,Y,Z in m for moments and rotations");
   c->add_option("--out", a->out, "output hydro.h5")->required();
@@ -70,20 +72,42 @@ void add_hydro(gw::StageApp& s, std::function<int()>& action) {
   c->add_flag("--no-lid", a->no_lid, "no irregular-frequency removal");
   c->add_flag("--no-symmetry", a->no_symmetry, "do not use the y = 0 symmetry plane");
   c->add_option("--lid-size", a->lid_size, "lid panel size / median waterline panel length");
+  c->add_option("--lid-inset", a->lid_inset, "gap between lid and waterline / lid panel size");
   c->add_option("--threads", a->threads, "OpenMP threads over frequencies (0: default)");
-  c->callback([a, &s, &action]() {
-    action = [a, &s]() -> int {
+  c->callback([a, &s, &action, omin, omax, nom]() {
+    bool freq_given = omin->count() + omax->count() + nom->count() > 0;
+    action = [a, &s, freq_given]() -> int {
       HydroRun run;
       auto prov = s.provenance();
+      std::string ship_echo;
+      if (!a->ship.empty()) {
+        gw::Ship ship = gw::load_ship(a->ship);
+        prov.add_input(a->ship);
+        gw::HullMeshOptions mo;
+        if (a->stations < 4) throw gw::BadInput("command line", "stations", "at least 4");
+        if (a->girth < 2) throw gw::BadInput("command line", "girth", "at least 2");
+        mo.stations = a->stations;
+        mo.girth_below = a->girth;
+        run.mesh = gw::ship_wetted_mesh(ship, mo, true);
+        if (run.mesh.source.empty()) run.mesh.source = a->ship;
+        a->mass = ship.mass.mass_kg;
+        a->cog = fmt::format("{},{},{}", ship.mass.cog.x(), ship.mass.cog.y(), ship.mass.cog.z());
+        a->gyration = fmt::format("{},{},{}", ship.mass.gyration.x(), ship.mass.gyration.y(), ship.mass.gyration.z());
+        a->rho = ship.rho;
+        if (!freq_given) {  // ship defaults: the band of the study's sea states and encounter range
+          a->omega_min = 0.2;
+          a->omega_max = 2.0;
+          a->n_omega = 40;
+        }
+        ship_echo = fmt::format("ship = \"{}\"\nstations = {}\ngirth = {}\n", a->ship, a->stations, a->girth);
+      } else if (!freq_given) {
+        throw gw::BadInput("command line", "omega-min/omega-max/n-omega", "the frequency range (required without --ship)");
+      }
       if (!a->body.empty()) {
         run.mesh = builtin_body(a->body);
-      } else {
-#ifdef GW_HAVE_MESH_IO
+      } else if (!a->mesh.empty()) {
         run.mesh = gw::read_mesh(a->mesh);
         prov.add_input(a->mesh);
-#else
-        throw gw::BadInput("command line", "mesh", "mesh readers are not in this build (use --body)");
-#endif
       }
       if (!(a->rho > 0)) throw gw::BadInput("command line", "rho", "a density > 0 kg/m^3");
       if (a->n_omega < 1) throw gw::BadInput("command line", "n-omega", "at least 1 frequency");
@@ -101,6 +125,7 @@ void add_hydro(gw::StageApp& s, std::function<int()>& action) {
       run.bem.lid = !a->no_lid;
       run.bem.use_symmetry = !a->no_symmetry;
       run.bem.lid_size = a->lid_size;
+      run.bem.lid_inset = a->lid_inset;
       run.bem.threads = a->threads;
       run.bem.ref = vec3(a->ref, "ref");
       run.mass.mass_kg = a->mass;
@@ -108,11 +133,11 @@ void add_hydro(gw::StageApp& s, std::function<int()>& action) {
       run.mass.gyration = vec3(a->gyration, "gyration");
       run.out = a->out;
       run.wamit_prefix = a->wamit;
-      prov.resolved_inputs = fmt::format(
+      prov.resolved_inputs = ship_echo + fmt::format(
           "rho = {}\nmass_kg = {}\ncog_m = [{}]\ngyration_m = [{}]\nomega_min = {}\nomega_max = {}\nn_omega = {}\n"
-          "headings_deg = [{}]\nlid = {}\nsymmetry = {}\nlid_size = {}\nref_m = [{}]\n",
+          "headings_deg = [{}]\nlid = {}\nsymmetry = {}\nlid_size = {}\nlid_inset = {}\nref_m = [{}]\n",
           a->rho, a->mass, a->cog, a->gyration, a->omega_min, a->omega_max, a->n_omega, a->headings, !a->no_lid,
-          !a->no_symmetry, a->lid_size, a->ref);
+          !a->no_symmetry, a->lid_size, a->lid_inset, a->ref);
       run_hydro(run, prov);
       return 0;
     };

@@ -193,6 +193,9 @@ void init() { std::call_once(g_once, build); }
 
 WaveTerm wave(double X, double Y) {
   if (!g_table) init();
+  // Corners of a warped waterline quad, projected on its mean plane, can sit a hair above
+  // z = 0: treat them as on the free surface.
+  Y = std::min(Y, 0.0);
   const Table& t = *g_table;
   double e = std::exp(Y), L, LX, J0, J1;
   if (X <= Xt && -Y <= Yt) {

@@ -277,7 +277,8 @@ std::vector<Panel> make_lid(const Body& body, double size_factor, double inset) 
   for (const auto& p : body.panels)
     for (int i = 0; i < p.nv; ++i) {
       const Vec3 &a = p.v[i], &b = p.v[(i + 1) % p.nv];
-      double tol = 1e-6 * p.diam;
+      // corners of warped quads moved by the planarisation: a loose test
+      double tol = 0.02 * p.diam;
       if (std::abs(a.z()) < tol && std::abs(b.z()) < tol && (a - b).norm() > tol) {
         segs.push_back({a.x(), a.y(), b.x(), b.y()});
         lens.push_back((a - b).norm());
@@ -315,7 +316,21 @@ std::vector<Panel> make_lid(const Body& body, double size_factor, double inset) 
   // stay clear of the near field of the hull panels, where constant panels represent the
   // potential poorly; the uncovered strip only has interior eigenfrequencies far above
   // the band (docs/hydro.md).
-  double gap = inset * delta;
+  // On slender waterplanes (ships) the waterline panels are long: cap the lid panel size
+  // at half the largest half-breadth and the gap at a quarter of it, so the lid still
+  // covers most of the interior free surface.
+  double bmax = 0.0;
+  for (const auto& s : segs) bmax = std::max({bmax, std::abs(s.ya), std::abs(s.yb)});
+  if (!body.symmetric) {
+    double ylo = 1e300, yhi = -1e300;
+    for (const auto& s : segs) {
+      ylo = std::min({ylo, s.ya, s.yb});
+      yhi = std::max({yhi, s.ya, s.yb});
+    }
+    bmax = 0.5 * (yhi - ylo);
+  }
+  delta = std::min(delta, 0.5 * bmax);
+  double gap = inset * std::min(delta, 0.25 * bmax);
   auto range_in = [&](double x, double& lo, double& hi) {
     range(x, lo, hi);
     if (!body.symmetric) lo += gap;

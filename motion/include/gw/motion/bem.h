@@ -26,7 +26,7 @@ struct BemOptions {
   // formulation (unknown source strengths).
   bool potential = true;
   double lid_size = 2.0;         // lid panel size / median waterline panel length
-  double lid_inset = 0.5;        // gap between lid and waterline / lid panel size
+  double lid_inset = 1.0;        // gap between lid and waterline / lid panel size
   Eigen::Vector3d ref = Eigen::Vector3d::Zero();  // reference point of moments and rotations
   std::vector<Eigen::Vector3d> field_points;      // where the wave field is wanted (z <= 0 used)
   int threads = 0;               // 0: OpenMP default
