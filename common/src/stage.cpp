@@ -36,6 +36,8 @@ StageApp::StageApp(std::string tool_, const std::string& description)
   app.set_version_flag("--version", std::string(tool) + " (greenwater) " + version_string());
   app.add_flag("-v,--verbose", verbose, "More log output (repeat for trace)");
   app.add_flag("-q,--quiet", quiet, "Only warnings and errors");
+  // Sub-commands (created later) inherit this: -v/-q also work after the sub-command name.
+  app.fallthrough();
 }
 
 namespace {
