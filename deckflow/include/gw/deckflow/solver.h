@@ -1,0 +1,179 @@
+// Shallow-water finite-volume solver on a structured deck grid (docs/deckflow.md).
+//
+// Conserved variables h, hu, hv in deck axes (body x, y); bed z_b(x, y) (body z). Scheme:
+// hydrostatic reconstruction (Audusse et al. 2004) of minmod-limited MUSCL states, HLLC
+// flux, SSP-RK2 (Heun), CFL-adaptive sub-steps that land exactly on the requested times.
+// Non-inertial forcing: effective gravity g_eff(r, t) = c0(t) + M(t) r per cell (body axes);
+// its normal part g_n = -g_eff.z sets the pressure, its in-plane part drives the flow (the
+// uniform part as a potential folded into the bed, the rest as a cell source), Coriolis
+// -2 omega x u acts on the flow. Faces between a fluid cell and a non-fluid cell (or the
+// grid edge) are boundary faces: reflecting walls, deck edges (dam-break inflow / free
+// fall), open or prescribed-inflow boundaries, solved with the exact Riemann solver.
+#pragma once
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace gw::deckflow {
+
+inline constexpr double no_crest = std::numeric_limits<double>::infinity();
+
+enum class FaceKind : uint8_t {
+  wall,    // reflecting; crest = height above the bed (water above it is held: interior walls)
+  edge,    // deck edge, bulwark of height crest (0: none): inflow when the sea exceeds the crest, else free fall
+  open,    // transmissive outflow (deck continues beyond the domain); reflecting for inward flow
+  inflow,  // prescribed state (in_h, in_un, in_ut); validation tanks
+};
+
+// A face between fluid cell (i, j) and a non-fluid neighbour (or the grid boundary).
+struct BoundaryFace {
+  int i = 0, j = 0;
+  int dir = 0;   // 0: x-face (normal +-x), 1: y-face
+  int side = 1;  // +1: the face is on the cell's high side (east / north), -1: low side
+  FaceKind kind = FaceKind::wall;
+  double crest = no_crest;  // wall / bulwark height above the bed, m
+  int panel = -1;           // index into Domain::wall_panels whose load this face carries, or -1
+  int edge_a = -1, edge_b = -1;  // deck-edge points interpolated for this face (edge kind)
+  double edge_w = 1.0;           // weight of edge_a
+  double in_h = 0, in_un = 0, in_ut = 0;  // inflow kind: depth, outward-normal and tangential velocity
+};
+
+// A load panel on a wall (a run of boundary faces with one normal) or on the deck (one cell).
+struct Panel {
+  int group = 0;  // index into Domain::groups
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // from the structure into the water
+  double length = 0;  // wall panels: along-wall length, m
+  double height = 0;  // wall panels: height, m (full area = length * height)
+};
+
+struct Domain {
+  int nx = 0, ny = 0;
+  double x0 = 0, y0 = 0, dx = 1, dy = 1;  // grid origin (corner) and cell size, deck axes
+  std::vector<uint8_t> fluid;  // [ny * nx], row-major (j * nx + i); 1 = water may be there
+  std::vector<double> zb;      // [ny * nx] bed elevation, body z
+  std::vector<BoundaryFace> faces;
+  std::vector<std::string> groups = {"deck"};  // group 0 is the deck (one panel per fluid cell)
+  std::vector<Panel> wall_panels;
+  double rho = 1025.0;
+  double xc(int i) const { return x0 + (i + 0.5) * dx; }
+  double yc(int j) const { return y0 + (j + 0.5) * dy; }
+  bool is_fluid(int i, int j) const {
+    return i >= 0 && j >= 0 && i < nx && j < ny && fluid[size_t(j) * nx + i];
+  }
+  // Every (i, j, dir, side) where a fluid cell touches a non-fluid cell or the grid edge,
+  // in a fixed order (rows, then columns, then W, E, S, N), kind = wall by default.
+  std::vector<BoundaryFace> boundary_candidates() const;
+};
+
+enum class Limiter : uint8_t { minmod, mc };
+
+struct Params {
+  int order = 2;             // 1: first order; 2: MUSCL where wet
+  Limiter limiter = Limiter::mc;  // slope limiter of the MUSCL reconstruction
+  double cfl = 0.4;          // target Courant number of a stage (sum of x and y parts)
+  double cfl_max = 0.5;      // positivity limit: a stage above it is redone with a smaller step
+  double h_min = 1e-5;       // m: cells shallower carry no momentum and use first order
+  double gn_floor = 0.05 * 9.81;  // m/s^2: g_n is clamped to at least this in the flux (g_n <= 0 flagged)
+  double h_valid_max = no_crest;  // m: deeper water flags the shallow-water assumption as violated
+  long max_substeps = 200000;     // per advance_to() call; more -> NumericalFailure (CFL not met)
+  int threads = 0;                // 0: OpenMP default
+};
+
+// Effective gravity field g_eff(r) = c0 + M r (body axes, r = (x, y, z) of the point) and
+// the angular velocity (body axes) for Coriolis, at one time.
+struct Field {
+  Eigen::Vector3d c0 = Eigen::Vector3d(0, 0, -9.81);
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d omega = Eigen::Vector3d::Zero();
+};
+
+// Time-dependent inputs of a run.
+class Environment {
+ public:
+  virtual ~Environment() = default;
+  virtual Field field(double t) const = 0;
+  virtual int n_edge_points() const { return 0; }
+  // Per deck-edge point: relative elevation of the sea above the edge (m, > 0 submerged) and
+  // the water velocity relative to the deck point in deck axes (vx, vy).
+  virtual void edge(double /*t*/, double* /*elev*/, double* /*vx*/, double* /*vy*/) const {}
+};
+
+// What happened in one output interval (since the last reset_interval()).
+struct IntervalStats {
+  double max_depth = 0;        // m, over sub-step ends
+  double min_gn = 1e300;       // m/s^2, raw normal effective gravity over wet cells and stages
+  bool depth_exceeded = false; // max_depth > Params::h_valid_max
+  bool gn_nonpositive = false; // some wet cell had g_n <= 0 (water held, pressure zero)
+  long substeps = 0;
+  bool skipped_dry = false;    // at least part of the interval was skipped (no water, no inflow)
+};
+
+class Solver {
+ public:
+  Solver(Domain d, Params p, const Environment& env);
+  ~Solver();
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
+
+  const Domain& domain() const { return d_; }
+  const Params& params() const { return p_; }
+  double time() const { return t_; }
+  void set_time(double t) { t_ = t; }
+
+  // Unpadded row-major [ny * nx] state; non-fluid cells are forced to zero.
+  void set_state(const std::vector<double>& h, const std::vector<double>& hu, const std::vector<double>& hv);
+  // Still water whose surface is the equilibrium under the uniform part of the effective
+  // gravity at the current time, passing `level` above the bed datum at the reference point.
+  void set_at_rest(double level);
+  std::vector<double> h() const, hu() const, hv() const;  // unpadded copies
+  double h_at(int i, int j) const;
+  double hu_at(int i, int j) const;
+  double hv_at(int i, int j) const;
+
+  // Advances to t_target (> time()) with CFL-adaptive sub-steps, the last landing on it.
+  void advance_to(double t_target);
+
+  // Mass budget (m^3) since construction: volume now, cumulative inflow and outflow through
+  // boundary faces, and water removed by clipping round-off negatives (should be ~0).
+  double volume() const;
+  double initial_volume() const { return v0_; }
+  double inflow() const { return inflow_; }
+  double outflow() const { return outflow_; }
+  double clipped() const { return clipped_; }
+  long total_substeps() const { return total_steps_; }
+
+  // Loads. Deck panel k is the k-th fluid cell in row-major order.
+  int n_deck_panels() const { return int(deck_cells_.size()); }
+  const std::vector<int>& deck_cells() const { return deck_cells_; }  // unpadded cell index
+  // Maxima over the sub-step ends of the current interval (N); wetted area at the maximum.
+  const std::vector<double>& deck_force_max() const { return deck_fmax_; }
+  const std::vector<double>& wall_force_max() const { return wall_fmax_; }
+  const std::vector<double>& wall_wetted_at_max() const { return wall_wet_; }
+  // Instantaneous loads of the current state: normal force per wall panel (N), and wetted area.
+  void wall_forces_now(std::vector<double>& force, std::vector<double>& wetted) const;
+  void deck_forces_now(std::vector<double>& force) const;
+  const IntervalStats& interval() const { return stats_; }
+  // Starts a new output interval; include_current: the maxima start from the current state.
+  void reset_interval(bool include_current = false);
+
+ struct Impl;  // padded arrays and kernels (solver.cpp)
+
+ private:
+  Domain d_;
+  Params p_;
+  const Environment& env_;
+  Impl* m_;
+  double t_ = 0;
+  double v0_ = 0, inflow_ = 0, outflow_ = 0, clipped_ = 0;
+  long total_steps_ = 0;
+  std::vector<int> deck_cells_;
+  std::vector<double> deck_fmax_, wall_fmax_, wall_wet_;
+  IntervalStats stats_;
+  void loads_update();
+};
+
+}  // namespace gw::deckflow

@@ -1,0 +1,395 @@
+#include "gw/deckflow/deck.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "gw/deckflow/output.h"
+#include "gw/errors.h"
+#include "gw/h5.h"
+#include "gw/log.h"
+#include "gw/schema.h"
+#include "gw/units.h"
+
+namespace gw::deckflow {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<Eigen::Vector3d> rows3(const std::vector<double>& v) {
+  std::vector<Eigen::Vector3d> o(v.size() / 3);
+  for (size_t k = 0; k < o.size(); ++k) o[k] = Eigen::Vector3d(v[3 * k], v[3 * k + 1], v[3 * k + 2]);
+  return o;
+}
+
+Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& a) {
+  Eigen::Matrix3d m;
+  m << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+  return m;
+}
+
+}  // namespace
+
+MotionInput read_motion(const fs::path& path) {
+  h5::Reader r(path, "greenwater.motion");
+  const std::string tgt = schema::find("greenwater.motion").make_target;
+  MotionInput m;
+  m.path = path;
+  h5::Dims d;
+  m.t = r.read_f64("/time", &d, 1);
+  const size_t nt = m.t.size();
+  if (nt < 2) throw BadFile(path.string(), "/time: at least 2 samples expected", tgt);
+  for (size_t k = 1; k < nt; ++k)
+    if (!(m.t[k] > m.t[k - 1])) throw BadFile(path.string(), "/time is not strictly increasing", tgt);
+  auto vec3 = [&](const char* p) {
+    r.expect_dims(p, {nt, 3});
+    return rows3(r.read_f64(p));
+  };
+  m.pos = vec3("/body/position");
+  m.vel = vec3("/body/velocity");
+  m.acc = vec3("/body/acceleration");
+  m.euler = vec3("/body/euler");
+  m.omega = vec3("/body/omega");
+  m.alpha = vec3("/body/alpha");
+  for (const char* p : {"/deck_edge/points", "/deck_edge/side", "/deck_edge/normal", "/deck_edge/relative_elevation",
+                        "/deck_edge/water_velocity"})
+    if (!r.has(p))
+      throw BadFile(path.string(),
+                    fmt::format("no deck-edge data ({} missing): deckflow needs the relative elevation at the deck "
+                                "edge",
+                                p),
+                    tgt);
+  m.points = rows3(r.read_f64("/deck_edge/points", &d, 2));
+  if (d[1] != 3) throw BadFile(path.string(), "/deck_edge/points: expected [n_point, 3]", tgt);
+  const size_t np = m.points.size();
+  if (np < 2) throw BadFile(path.string(), "no deck-edge data: /deck_edge/points has fewer than 2 points", tgt);
+  r.expect_dims("/deck_edge/side", {np});
+  m.side = r.read_i32("/deck_edge/side");
+  r.expect_dims("/deck_edge/normal", {np, 2});
+  auto nv = r.read_f64("/deck_edge/normal");
+  for (size_t k = 0; k < np; ++k) m.normal.emplace_back(nv[2 * k], nv[2 * k + 1]);
+  r.expect_dims("/deck_edge/relative_elevation", {nt, np});
+  m.rel_elev = r.read_f64("/deck_edge/relative_elevation");
+  r.expect_dims("/deck_edge/water_velocity", {nt, np, 3});
+  m.water_velocity = r.read_f64("/deck_edge/water_velocity");
+  for (double v : m.rel_elev)
+    if (!std::isfinite(v)) throw BadFile(path.string(), "/deck_edge/relative_elevation has non-finite values", tgt);
+  m.speed = r.attr_f64("/", "speed_ms");
+  m.g = r.attr_f64("/", "g");
+  m.rho = r.attr_f64("/", "rho");
+  m.ship = r.attr_string("/", "ship");
+  return m;
+}
+
+Eigen::Matrix3d rotation(const Eigen::Vector3d& e) {
+  return (Eigen::AngleAxisd(e.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(e.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(e.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+MotionEnvironment::MotionEnvironment(const MotionInput& m) : m_(m) {
+  const size_t nt = m.n_time(), np = m.n_point();
+  vrel_.resize(nt * np * 2);
+  for (size_t k = 0; k < nt; ++k) {
+    const Eigen::Matrix3d Rt = rotation(m.euler[k]).transpose();
+    gb_.push_back(Rt * Eigen::Vector3d(0, 0, -m.g));
+    ab_.push_back(Rt * m.acc[k]);
+    for (size_t p = 0; p < np; ++p) {
+      const double* w = &m.water_velocity[(k * np + p) * 3];
+      // Water relative to the seakeeping frame (which moves at U along x), then to the deck point.
+      const Eigen::Vector3d vw(w[0] - m.speed, w[1], w[2]);
+      const Eigen::Vector3d rel = Rt * (vw - m.vel[k]) - m.omega[k].cross(m.points[p]);
+      vrel_[(k * np + p) * 2] = rel.x();
+      vrel_[(k * np + p) * 2 + 1] = rel.y();
+    }
+  }
+}
+
+void MotionEnvironment::locate(double t, size_t& k, double& w) const {
+  const auto& T = m_.t;
+  if (t <= T.front()) {
+    k = 0, w = 0;
+    return;
+  }
+  if (t >= T.back()) {
+    k = T.size() - 2, w = 1;
+    return;
+  }
+  k = size_t(std::upper_bound(T.begin(), T.end(), t) - T.begin()) - 1;
+  w = (t - T[k]) / (T[k + 1] - T[k]);
+}
+
+Field MotionEnvironment::field(double t) const {
+  size_t k;
+  double w;
+  locate(t, k, w);
+  auto lerp = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) -> Eigen::Vector3d { return (1 - w) * a + w * b; };
+  const Eigen::Vector3d g = lerp(gb_[k], gb_[k + 1]), a = lerp(ab_[k], ab_[k + 1]);
+  const Eigen::Vector3d om = lerp(m_.omega[k], m_.omega[k + 1]), al = lerp(m_.alpha[k], m_.alpha[k + 1]);
+  Field f;
+  // g_eff(r) = R^T g - R^T a_O - alpha x r - omega x (omega x r)
+  f.c0 = g - a;
+  const Eigen::Matrix3d W = cross_matrix(om);
+  f.M = -cross_matrix(al) - W * W;
+  f.omega = om;
+  return f;
+}
+
+void MotionEnvironment::edge(double t, double* elev, double* vx, double* vy) const {
+  size_t k;
+  double w;
+  locate(t, k, w);
+  const size_t np = m_.n_point();
+  for (size_t p = 0; p < np; ++p) {
+    elev[p] = (1 - w) * m_.rel_elev[k * np + p] + w * m_.rel_elev[(k + 1) * np + p];
+    vx[p] = (1 - w) * vrel_[(k * np + p) * 2] + w * vrel_[((k + 1) * np + p) * 2];
+    vy[p] = (1 - w) * vrel_[(k * np + p) * 2 + 1] + w * vrel_[((k + 1) * np + p) * 2 + 1];
+  }
+}
+
+Eigen::Vector3d MotionEnvironment::point_acceleration(size_t k, const Eigen::Vector3d& r) const {
+  return ab_[k] + m_.alpha[k].cross(r) + m_.omega[k].cross(m_.omega[k].cross(r));
+}
+
+namespace {
+double interp_station(const std::vector<double>& xs, const std::vector<double>& v, double x) {
+  if (x <= xs.front()) return v.front();
+  if (x >= xs.back()) return v.back();
+  size_t k = size_t(std::upper_bound(xs.begin(), xs.end(), x) - xs.begin());
+  const double w = (x - xs[k - 1]) / (xs[k] - xs[k - 1]);
+  return (1 - w) * v[k - 1] + w * v[k];
+}
+}  // namespace
+
+double deck_half_breadth(const DeckModel& d, double x) {
+  if (x < d.x.front() || x > d.x.back()) return 0.0;
+  return interp_station(d.x, d.half_breadth, x);
+}
+double deck_z_side(const DeckModel& d, double x) { return interp_station(d.x, d.z_side, x); }
+double deck_z(const DeckModel& d, double x, double y) {
+  const double b = deck_half_breadth(d, x);
+  const double e = b > 0 ? std::min(1.0, std::abs(y) / b) : 1.0;
+  return deck_z_side(d, x) + d.camber_m * (1.0 - e * e);
+}
+
+Domain build_deck_domain(const DeckModel& deck, const MotionInput& motion, const DeckGridOptions& opt) {
+  const std::string file = opt.ship_file.empty() ? "ship" : opt.ship_file;
+  const size_t ns = deck.x.size();
+  if (ns < 2 || deck.half_breadth.size() != ns || deck.z_side.size() != ns)
+    throw BadInput(file, "deck",
+                   fmt::format("deck outline does not close: need >= 2 stations with as many half-breadths and "
+                               "deck heights (got {} x, {} half_breadth, {} z_side)",
+                               ns, deck.half_breadth.size(), deck.z_side.size()));
+  for (size_t k = 0; k < ns; ++k) {
+    if (k && !(deck.x[k] > deck.x[k - 1]))
+      throw BadInput(file, fmt::format("deck.x[{}]", k), "deck outline does not close: stations strictly increasing");
+    if (!(deck.half_breadth[k] >= 0) || !std::isfinite(deck.z_side[k]))
+      throw BadInput(file, fmt::format("deck.half_breadth[{}]", k), "a finite half-breadth >= 0");
+  }
+  const double xa = (deck.x_aft_m > deck.x.front() && deck.x_aft_m < deck.x.back()) ? deck.x_aft_m : deck.x.front();
+  const double xf = deck.x.back();
+  double bmax = 0, area = 0;
+  for (size_t k = 0; k < ns; ++k) bmax = std::max(bmax, deck.half_breadth[k]);
+  for (size_t k = 1; k < ns; ++k)
+    area += (deck.x[k] - deck.x[k - 1]) * (deck.half_breadth[k] + deck.half_breadth[k - 1]);
+  if (!(bmax > 0) || !(area > 0) || deck_half_breadth(deck, xa) <= 0)
+    throw BadInput(file, "deck.half_breadth",
+                   "deck outline does not close: the deck needs a positive breadth at its aft boundary and area");
+  Domain d;
+  const double h = opt.cell_size > 0 ? opt.cell_size : std::sqrt(area / std::max(1, opt.target_cells));
+  d.nx = std::max(2, int(std::ceil((xf - xa) / h)));
+  d.ny = std::max(2, int(std::ceil(2 * bmax / h)));
+  d.dx = (xf - xa) / d.nx, d.dy = 2 * bmax / d.ny;
+  d.x0 = xa, d.y0 = -bmax;
+  d.rho = motion.rho;
+  d.fluid.assign(size_t(d.nx) * d.ny, 0);
+  d.zb.assign(d.fluid.size(), 0.0);
+  for (int j = 0; j < d.ny; ++j)
+    for (int i = 0; i < d.nx; ++i) {
+      const double x = d.xc(i), y = d.yc(j);
+      const size_t k = size_t(j) * d.nx + i;
+      if (std::abs(y) < deck_half_breadth(deck, x)) d.fluid[k] = 1, d.zb[k] = deck_z(deck, x, y);
+    }
+  const double tol = std::max(d.dx, d.dy);
+  auto inside = [&](const Eigen::Vector2d& p) {
+    return p.x() >= xa - tol && p.x() <= xf + tol && std::abs(p.y()) <= deck_half_breadth(deck, std::clamp(p.x(), xa, xf)) + tol;
+  };
+  // Walls: check, then rasterise interior ones as one-cell-thick solid lines on their dry side.
+  std::vector<int> solid_wall(d.fluid.size(), -1);
+  for (size_t w = 0; w < deck.walls.size(); ++w) {
+    const DeckWall& W = deck.walls[w];
+    if (!inside(W.a) || !inside(W.b))
+      throw BadInput(file, fmt::format("deck.walls[{}] ({})", w, W.group),
+                     fmt::format("a wall inside the deck outline (x in [{:.2f}, {:.2f}], |y| <= half-breadth); "
+                                 "end ({:.2f}, {:.2f}) -> ({:.2f}, {:.2f}) lies outside",
+                                 xa, xf, W.a.x(), W.a.y(), W.b.x(), W.b.y()));
+    const auto& names = schema::surface_group_names();
+    if (std::find(names.begin(), names.end(), W.group) == names.end() || W.group == "deck")
+      throw BadInput(file, fmt::format("deck.walls[{}].group", w), "a wall surface group (bulwark_port, ...)");
+    if (!(W.height_m > 0)) throw BadInput(file, fmt::format("deck.walls[{}].height_m", w), "a height > 0 m");
+    const Eigen::Vector2d ab = W.b - W.a;
+    const double L2 = ab.squaredNorm();
+    for (int j = 0; j < d.ny; ++j)
+      for (int i = 0; i < d.nx; ++i) {
+        const size_t k = size_t(j) * d.nx + i;
+        if (!d.fluid[k]) continue;
+        const Eigen::Vector2d c(d.xc(i), d.yc(j));
+        const double t = L2 > 0 ? (c - W.a).dot(ab) / L2 : 0.0;
+        const double s = (c - W.a).dot(W.normal);
+        const double along = std::sqrt(L2) * (t < 0 ? -t : (t > 1 ? t - 1 : 0));
+        if (s < 0 && s > -0.75 * tol && along < 0.5 * tol) d.fluid[k] = 0, solid_wall[k] = int(w), d.zb[k] = 0;
+      }
+  }
+  // Boundary faces.
+  std::map<std::string, int> group_index{{"deck", 0}};
+  auto group_of = [&](const std::string& g) {
+    auto it = group_index.find(g);
+    if (it != group_index.end()) return it->second;
+    const int n = int(d.groups.size());
+    d.groups.push_back(g);
+    group_index[g] = n;
+    return n;
+  };
+  int n_edge = 0;
+  for (BoundaryFace f : d.boundary_candidates()) {
+    const int ni = f.i + (f.dir == 0 ? f.side : 0), nj = f.j + (f.dir == 1 ? f.side : 0);
+    const Eigen::Vector2d fc(f.dir == 0 ? d.xc(f.i) + 0.5 * f.side * d.dx : d.xc(f.i),
+                             f.dir == 1 ? d.yc(f.j) + 0.5 * f.side * d.dy : d.yc(f.j));
+    const Eigen::Vector2d n_in = f.dir == 0 ? Eigen::Vector2d(-f.side, 0) : Eigen::Vector2d(0, -f.side);
+    const bool in_grid = ni >= 0 && nj >= 0 && ni < d.nx && nj < d.ny;
+    int wall = in_grid ? solid_wall[size_t(nj) * d.nx + ni] : -1;
+    if (wall < 0) {  // a wall running along this boundary face
+      double best = 0.75 * tol;
+      for (size_t w = 0; w < deck.walls.size(); ++w) {
+        const DeckWall& W = deck.walls[w];
+        if (W.normal.dot(n_in) < 0.3) continue;
+        const Eigen::Vector2d ab = W.b - W.a;
+        const double t = std::clamp(ab.squaredNorm() > 0 ? (fc - W.a).dot(ab) / ab.squaredNorm() : 0.0, 0.0, 1.0);
+        const double dist = (W.a + t * ab - fc).norm();
+        if (dist < best) best = dist, wall = int(w);
+      }
+    }
+    const bool aft = f.dir == 0 && f.side < 0 && f.i == 0;
+    if (wall >= 0) {
+      const DeckWall& W = deck.walls[size_t(wall)];
+      const bool bulwark = W.group.rfind("bulwark", 0) == 0 && !(in_grid && solid_wall[size_t(nj) * d.nx + ni] >= 0);
+      f.kind = bulwark && !aft ? FaceKind::edge : FaceKind::wall;
+      f.crest = W.height_m;
+      Panel P;
+      P.group = group_of(W.group);
+      P.length = f.dir == 0 ? d.dy : d.dx;
+      P.height = W.height_m;
+      P.centre = Eigen::Vector3d(fc.x(), fc.y(), d.zb[size_t(f.j) * d.nx + f.i] + 0.5 * W.height_m);
+      P.normal = Eigen::Vector3d(n_in.x(), n_in.y(), 0);
+      f.panel = int(d.wall_panels.size());
+      d.wall_panels.push_back(P);
+    } else if (aft) {
+      f.kind = FaceKind::open;  // the deck continues aft of the domain
+    } else {
+      f.kind = FaceKind::edge;
+      f.crest = 0.0;
+    }
+    if (f.kind == FaceKind::edge) {
+      ++n_edge;
+      // The two nearest deck-edge points, inverse-distance weighted.
+      int a = -1, b = -1;
+      double da = 1e300, db = 1e300;
+      for (size_t p = 0; p < motion.n_point(); ++p) {
+        const double dd = (motion.points[p].head<2>() - fc).norm();
+        if (dd < da) b = a, db = da, a = int(p), da = dd;
+        else if (dd < db) b = int(p), db = dd;
+      }
+      f.edge_a = a, f.edge_b = b;
+      f.edge_w = da <= 1e-12 ? 1.0 : (1.0 / da) / (1.0 / da + 1.0 / db);
+    }
+    d.faces.push_back(f);
+  }
+  if (n_edge == 0) spdlog::warn("deckflow: the deck has no open edge or bulwark face: no water can come on deck");
+  return d;
+}
+
+DeckRunResult run_deck(const DeckModel& deck, const fs::path& motion_file, const DeckRunOptions& opt,
+                       Provenance prov) {
+  MotionInput mi = read_motion(motion_file);
+  prov.add_input(motion_file);
+  Domain dom = build_deck_domain(deck, mi, opt.grid);
+  Params p = opt.params;
+  if (!(p.h_valid_max > 0) || std::isinf(p.h_valid_max)) {
+    // Shallow-water validity: phase-speed error sqrt(kh / tanh kh) - 1 < 10 % (kh < 0.55) for
+    // the shortest wave the scheme carries well (16 cells): h < 0.55 * 16 dx / (2 pi) = 1.4 dx.
+    p.h_valid_max = 0.55 * 16.0 * std::max(dom.dx, dom.dy) / (2 * units::pi);
+  }
+  MotionEnvironment env(mi);
+  Solver s(dom, p, env);
+  const int nfluid = s.n_deck_panels();
+  spdlog::info("deckflow: deck grid {} x {} cells of {:.3f} x {:.3f} m, {} deck cells, {} boundary faces", dom.nx,
+               dom.ny, dom.dx, dom.dy, nfluid, dom.faces.size());
+  s.set_time(mi.t.front());
+  std::vector<double> z(size_t(dom.nx) * dom.ny, 0.0);
+  s.set_state(z, z, z);
+  Recorder rec(s, opt.field_every);
+  s.reset_interval(true);
+  rec.record();
+  Progress prog("deckflow", mi.t.back());
+  DeckRunResult res;
+  for (size_t k = 1; k < mi.n_time(); ++k) {
+    s.reset_interval(false);
+    s.advance_to(mi.t[k]);
+    rec.record();
+    res.max_volume = std::max(res.max_volume, s.volume());
+    prog.update(s.time());
+  }
+  prog.finish();
+  res.mass_error = rec.mass_error();
+  res.substeps = s.total_substeps();
+  res.inflow = s.inflow(), res.outflow = s.outflow();
+  res.deck_cells = nfluid;
+  spdlog::info("deckflow: {} sub-steps, max volume {:.4g} m^3, inflow {:.4g} m^3, outflow {:.4g} m^3, mass error {:.2g}",
+               res.substeps, res.max_volume, res.inflow, res.outflow, res.mass_error);
+  if (opt.out.empty()) return res;
+
+  h5::Writer w(opt.out, "greenwater.deckflow", prov);
+  std::vector<std::string> names;
+  for (size_t n = 0; n < dom.wall_panels.size(); ++n) names.push_back(fmt::format("face{}", n));
+  rec.write(w, opt.ship_name.empty() ? mi.ship : opt.ship_name, names);
+  const size_t nt = mi.n_time(), np = mi.n_point();
+  std::vector<double> pts, nrm, acc(nt * np * 3), geff(nt * np * 3);
+  for (size_t q = 0; q < np; ++q) {
+    for (int c = 0; c < 3; ++c) pts.push_back(mi.points[q][c]);
+    nrm.push_back(mi.normal[q].x()), nrm.push_back(mi.normal[q].y());
+  }
+  std::vector<uint8_t> sub(nt * np);
+  for (size_t k = 0; k < nt; ++k)
+    for (size_t q = 0; q < np; ++q) {
+      const Eigen::Vector3d a = env.point_acceleration(k, mi.points[q]);
+      const Eigen::Vector3d ge = env.gravity_body(k) - a;
+      for (int c = 0; c < 3; ++c) acc[(k * np + q) * 3 + c] = a[c], geff[(k * np + q) * 3 + c] = ge[c];
+      sub[k * np + q] = mi.rel_elev[k * np + q] > 0 ? 1 : 0;
+    }
+  w.write("/deck_edge/points", pts.data(), {np, 3});
+  w.write("/deck_edge/side", mi.side);
+  w.write("/deck_edge/normal", nrm.data(), {np, 2});
+  w.write("/deck_edge/relative_elevation", mi.rel_elev.data(), {nt, np}, true);
+  w.write("/deck_edge/submerged", sub.data(), {nt, np}, true);
+  w.write("/deck_edge/acceleration", acc.data(), {nt, np, 3}, true);
+  w.write("/deck_edge/effective_gravity", geff.data(), {nt, np, 3}, true);
+  auto flat = [](const std::vector<Eigen::Vector3d>& v) {
+    std::vector<double> o;
+    for (auto& e : v) o.insert(o.end(), {e.x(), e.y(), e.z()});
+    return o;
+  };
+  w.write("/body/euler", flat(mi.euler).data(), {nt, 3});
+  w.write("/body/acceleration", flat(mi.acc).data(), {nt, 3});
+  w.write("/body/omega", flat(mi.omega).data(), {nt, 3});
+  w.write("/body/alpha", flat(mi.alpha).data(), {nt, 3});
+  w.commit();
+  write_xdmf(opt.out, dom.nx, dom.ny, dom.x0, dom.y0, dom.dx, dom.dy, rec.field_times());
+  return res;
+}
+
+}  // namespace gw::deckflow

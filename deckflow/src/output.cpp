@@ -1,0 +1,140 @@
+#include "gw/deckflow/output.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gw/units.h"
+
+namespace gw::deckflow {
+
+void Recorder::record() {
+  const Domain& d = s_.domain();
+  const IntervalStats& st = s_.interval();
+  if (t_.size() % size_t(every_) == 0) {
+    ft_.push_back(s_.time());
+    auto h = s_.h(), hu = s_.hu(), hv = s_.hv();
+    for (size_t k = 0; k < h.size(); ++k) {
+      fh_.push_back(float(h[k]));
+      fhu_.push_back(float(hu[k]));
+      fhv_.push_back(float(hv[k]));
+    }
+  }
+  t_.push_back(s_.time());
+  deck_f_.insert(deck_f_.end(), s_.deck_force_max().begin(), s_.deck_force_max().end());
+  wall_f_.insert(wall_f_.end(), s_.wall_force_max().begin(), s_.wall_force_max().end());
+  wall_w_.insert(wall_w_.end(), s_.wall_wetted_at_max().begin(), s_.wall_wetted_at_max().end());
+  vol_.push_back(s_.volume());
+  in_.push_back(s_.inflow());
+  out_.push_back(s_.outflow());
+  clip_.push_back(s_.clipped());
+  maxd_.push_back(st.max_depth);
+  mingn_.push_back(st.min_gn);
+  dex_.push_back(st.depth_exceeded ? 1 : 0);
+  gnn_.push_back(st.gn_nonpositive ? 1 : 0);
+  subs_.push_back(int32_t(st.substeps));
+  (void)d;
+}
+
+double Recorder::mass_error() const {
+  if (vol_.empty()) return 0;
+  const double v0 = s_.initial_volume();
+  const double err = std::abs(vol_.back() - v0 - in_.back() + out_.back());
+  const double scale = std::max({v0, in_.back(), vol_.back(), out_.back(), 1e-300});
+  return err / scale;
+}
+
+void Recorder::write(h5::Writer& w, const std::string& case_name,
+                     const std::vector<std::string>& wall_panel_names) const {
+  const Domain& d = s_.domain();
+  const hsize_t nt = t_.size(), nf = ft_.size(), nx = d.nx, ny = d.ny;
+  w.write("/time", t_);
+  std::vector<double> gx(d.nx), gy(d.ny);
+  for (int i = 0; i < d.nx; ++i) gx[i] = d.xc(i);
+  for (int j = 0; j < d.ny; ++j) gy[j] = d.yc(j);
+  w.write("/grid/x", gx);
+  w.write("/grid/y", gy);
+  w.write("/grid/mask", d.fluid.data(), {ny, nx});
+  w.write("/grid/z_bed", d.zb.data(), {ny, nx});
+  w.write("/fields/time", ft_);
+  w.write("/fields/h", fh_.data(), {nf, ny, nx}, true);
+  w.write("/fields/hu", fhu_.data(), {nf, ny, nx}, true);
+  w.write("/fields/hv", fhv_.data(), {nf, ny, nx}, true);
+  // deck
+  {
+    const size_t np = s_.deck_cells().size();
+    const double A = d.dx * d.dy;
+    std::vector<double> area(np, A), ctr(np * 3), nrm(np * 3, 0.0), p(nt * np), wa(nt * np), pw(nt * np);
+    for (size_t n = 0; n < np; ++n) {
+      const int c = s_.deck_cells()[n];
+      ctr[3 * n] = d.xc(c % d.nx), ctr[3 * n + 1] = d.yc(c / d.nx), ctr[3 * n + 2] = d.zb[c];
+      nrm[3 * n + 2] = 1.0;
+    }
+    for (size_t k = 0; k < nt * np; ++k) {
+      p[k] = deck_f_[k] / A;
+      wa[k] = deck_f_[k] > 0 ? A : 0.0;
+      pw[k] = deck_f_[k] > 0 ? deck_f_[k] / A : 0.0;
+    }
+    w.write("/surfaces/deck/panel_area", area);
+    w.write("/surfaces/deck/panel_center", ctr.data(), {np, 3});
+    w.write("/surfaces/deck/panel_normal", nrm.data(), {np, 3});
+    w.write("/surfaces/deck/force", deck_f_.data(), {nt, np}, true);
+    w.write("/surfaces/deck/pressure", p.data(), {nt, np}, true);
+    w.write("/surfaces/deck/wetted_area", wa.data(), {nt, np}, true);
+    w.write("/surfaces/deck/pressure_wetted", pw.data(), {nt, np}, true);
+  }
+  const size_t nw = d.wall_panels.size();
+  for (size_t g = 1; g < d.groups.size(); ++g) {
+    std::vector<size_t> idx;
+    for (size_t n = 0; n < nw; ++n)
+      if (d.wall_panels[n].group == int(g)) idx.push_back(n);
+    if (idx.empty()) continue;
+    const size_t np = idx.size();
+    const std::string base = "/surfaces/" + d.groups[g] + "/";
+    std::vector<double> area(np), ctr(np * 3), nrm(np * 3), f(nt * np), p(nt * np), wa(nt * np), pw(nt * np);
+    std::vector<std::string> names;
+    for (size_t q = 0; q < np; ++q) {
+      const Panel& P = d.wall_panels[idx[q]];
+      area[q] = P.length * P.height;
+      for (int c = 0; c < 3; ++c) ctr[3 * q + c] = P.centre[c], nrm[3 * q + c] = P.normal[c];
+      if (idx[q] < wall_panel_names.size()) names.push_back(wall_panel_names[idx[q]]);
+      for (size_t k = 0; k < nt; ++k) {
+        const double F = wall_f_[k * nw + idx[q]], W = wall_w_[k * nw + idx[q]];
+        f[k * np + q] = F;
+        p[k * np + q] = area[q] > 0 ? F / area[q] : 0.0;
+        wa[k * np + q] = W;
+        pw[k * np + q] = W > 0 ? F / W : 0.0;
+      }
+    }
+    w.write(base + "panel_area", area);
+    w.write(base + "panel_center", ctr.data(), {np, 3});
+    w.write(base + "panel_normal", nrm.data(), {np, 3});
+    w.write(base + "force", f.data(), {nt, np}, true);
+    w.write(base + "pressure", p.data(), {nt, np}, true);
+    w.write(base + "wetted_area", wa.data(), {nt, np}, true);
+    w.write(base + "pressure_wetted", pw.data(), {nt, np}, true);
+    if (names.size() == np) w.write(base + "panel_name", names);
+  }
+  w.write("/budget/volume", vol_);
+  w.write("/budget/inflow", in_);
+  w.write("/budget/outflow", out_);
+  w.write("/budget/clipped", clip_);
+  w.write("/validity/max_depth", maxd_);
+  w.write("/validity/depth_exceeded", dex_.data(), {nt});
+  w.write("/validity/min_gn", mingn_);
+  w.write("/validity/gn_nonpositive", gnn_.data(), {nt});
+  w.write("/validity/substeps", subs_);
+  const Params& pr = s_.params();
+  w.attr("/", "case", case_name);
+  w.attr("/", "rho", d.rho);
+  w.attr("/", "g", units::g);
+  w.attr("/", "h_min", pr.h_min);
+  w.attr("/", "h_valid_max", pr.h_valid_max);
+  w.attr("/", "gn_floor", pr.gn_floor);
+  w.attr("/", "cfl", pr.cfl);
+  w.attr("/", "order", int64_t(pr.order));
+  w.attr("/", "dx", d.dx);
+  w.attr("/", "dy", d.dy);
+  w.attr("/", "mass_error", mass_error());
+}
+
+}  // namespace gw::deckflow

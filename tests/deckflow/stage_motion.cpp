@@ -1,0 +1,220 @@
+// deckflow driven by a motion file: a ship deck heaving and pitching harmonically at the
+// encounter frequency of a regular head wave, the relative elevation at the deck-edge points
+// computed from that wave and motion (issue 4). Also the bad-input cases of `deckflow --motion`.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include <Eigen/Geometry>
+
+#include "gw/deckflow/deck.h"
+#include "gw/errors.h"
+#include "gw/h5.h"
+#include "gw/units.h"
+#include "helpers.h"
+
+using namespace gw::deckflow;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Forward deck of a 140 m frigate-like ship (body frame, midships origin).
+gw::DeckModel test_deck() {
+  gw::DeckModel d;
+  d.x = {20, 35, 50, 62, 70};
+  d.half_breadth = {9.0, 8.5, 7.0, 4.0, 0.3};
+  d.z_side = {5.0, 5.3, 6.0, 6.8, 7.5};
+  d.camber_m = 0.2;
+  d.x_aft_m = 20;
+  gw::DeckWall bh{"bulkhead", {20.0, -5.0}, {20.0, 5.0}, 3.0, {1.0, 0.0}};
+  d.walls.push_back(bh);
+  const Eigen::Vector2d t(12, -3);
+  const Eigen::Vector2d n = Eigen::Vector2d(-3, -12).normalized();
+  d.walls.push_back({"bulwark_port", {50.0, 7.0}, {62.0, 4.0}, 1.0, n});
+  d.walls.push_back({"bulwark_stbd", {50.0, -7.0}, {62.0, -4.0}, 1.0, Eigen::Vector2d(n.x(), -n.y())});
+  (void)t;
+  return d;
+}
+
+struct Wave {
+  double a = 4.0, lambda = 140.0, U = 5.0;
+  double k() const { return 2 * gw::units::pi / lambda; }
+  double w() const { return std::sqrt(9.81 * k()); }
+  double we() const { return w() + k() * U; }  // head seas: encounter frequency
+};
+
+// Writes motion.h5 for heave z = -z_a cos(we t + k 40), pitch theta = th_a cos(we t + k 60): the
+// bow pitches down and the fore body heaves down as a crest passes (relative motion ~8.5 m at
+// the stem against 7.5 m freeboard).
+fs::path write_motion(const std::string& name, const gw::DeckModel& deck, double t_end, bool with_edge = true) {
+  const Wave W;
+  const double za = 1.5, tha = 0.05, we = W.we(), ph = W.k() * 40.0, pp = W.k() * 60.0;
+  std::vector<double> t;
+  for (int k = 0; k * 0.1 <= t_end + 1e-9; ++k) t.push_back(k * 0.1);
+  const size_t nt = t.size();
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<int32_t> side;
+  std::vector<Eigen::Vector2d> nrm;
+  for (int s : {+1, -1})
+    for (double x = 20.0; x < 69.9; x += 2.5) {
+      const double hb = deck_half_breadth(deck, x);
+      pts.emplace_back(x, s * hb, deck_z_side(deck, x));
+      side.push_back(s);
+      const double dh = (deck_half_breadth(deck, x + 0.01) - deck_half_breadth(deck, x - 0.01)) / 0.02;
+      nrm.push_back(Eigen::Vector2d(-dh, s).normalized());
+    }
+  pts.emplace_back(70.0, 0.0, deck_z_side(deck, 70.0));
+  side.push_back(0);
+  nrm.emplace_back(1.0, 0.0);
+  const size_t np = pts.size();
+  std::vector<double> pos(nt * 3, 0), vel(nt * 3, 0), acc(nt * 3, 0), eul(nt * 3, 0), eur(nt * 3, 0), eua(nt * 3, 0);
+  std::vector<double> rel(nt * np), wv(nt * np * 3, 0);
+  for (size_t k = 0; k < nt; ++k) {
+    const double z = -za * std::cos(we * t[k] + ph), zd = za * we * std::sin(we * t[k] + ph), zdd = -we * we * z;
+    const double th = tha * std::cos(we * t[k] + pp), thd = -tha * we * std::sin(we * t[k] + pp),
+                 thdd = -we * we * th;
+    pos[3 * k + 2] = z, vel[3 * k + 2] = zd, acc[3 * k + 2] = zdd;
+    eul[3 * k + 1] = th, eur[3 * k + 1] = thd, eua[3 * k + 1] = thdd;
+    for (size_t p = 0; p < np; ++p) {
+      const Eigen::Vector3d& r = pts[p];
+      // Point position in the seakeeping frame: pure pitch R = Ry(theta), then heave.
+      const double xs = r.x() * std::cos(th) + r.z() * std::sin(th);
+      const double zs = z - r.x() * std::sin(th) + r.z() * std::cos(th);
+      const double phase = W.k() * xs + we * t[k];  // wave travelling towards -x
+      rel[k * np + p] = W.a * std::cos(phase) - zs;
+      wv[(k * np + p) * 3 + 0] = -W.a * W.w() * std::cos(phase);
+      wv[(k * np + p) * 3 + 2] = -W.a * W.w() * std::sin(phase);
+    }
+  }
+  fs::path path = dftest::tmp_dir() / name;
+  gw::Provenance prov = gw::Provenance::make("test", "stage_motion");
+  gw::h5::Writer w(path, "greenwater.motion", prov);
+  w.write("/time", t);
+  w.write("/body/position", pos.data(), {nt, 3});
+  w.write("/body/velocity", vel.data(), {nt, 3});
+  w.write("/body/acceleration", acc.data(), {nt, 3});
+  w.write("/body/euler", eul.data(), {nt, 3});
+  w.write("/body/euler_rate", eur.data(), {nt, 3});
+  w.write("/body/euler_accel", eua.data(), {nt, 3});
+  w.write("/body/omega", eur.data(), {nt, 3});  // pure pitch: omega = (0, theta', 0)
+  w.write("/body/alpha", eua.data(), {nt, 3});
+  if (with_edge) {
+    std::vector<double> pf, nf;
+    for (auto& p : pts) pf.insert(pf.end(), {p.x(), p.y(), p.z()});
+    for (auto& n : nrm) nf.insert(nf.end(), {n.x(), n.y()});
+    w.write("/deck_edge/points", pf.data(), {np, 3});
+    w.write("/deck_edge/side", side);
+    w.write("/deck_edge/normal", nf.data(), {np, 2});
+    w.write("/deck_edge/relative_elevation", rel.data(), {nt, np});
+    w.write("/deck_edge/water_velocity", wv.data(), {nt, np, 3});
+  }
+  w.attr("/", "ship", std::string("testship"));
+  w.attr("/", "speed_ms", W.U);
+  w.attr("/", "heading_rad", gw::units::pi);
+  w.attr("/", "g", 9.81);
+  w.attr("/", "rho", 1025.0);
+  if (with_edge) w.commit();
+  else {
+    // The Writer refuses to commit a motion file without the deck-edge datasets; copy its
+    // flushed .tmp to stand for what a foreign or older producer would leave.
+    H5Fflush(w.file(), H5F_SCOPE_GLOBAL);
+    fs::copy_file(path.string() + ".tmp", path, fs::copy_options::overwrite_existing);
+  }
+  return path;
+}
+
+DeckRunOptions options(const fs::path& out) {
+  DeckRunOptions o;
+  o.grid.target_cells = 2000;
+  o.grid.ship_file = "test_deck";
+  o.out = out;
+  o.params.h_min = 1e-4;
+  return o;
+}
+
+}  // namespace
+
+TEST(StageMotion, HeaveAndPitchInHeadWave) {
+  const gw::DeckModel deck = test_deck();
+  fs::path motion = write_motion("motion_head.h5", deck, 16.0);
+  fs::path out = dftest::tmp_dir() / "deckflow_head.h5";
+  fs::remove(out);
+  DeckRunResult r = run_deck(deck, motion, options(out), gw::Provenance::make("deckflow", "test"));
+  EXPECT_GE(r.deck_cells, 1500);
+  EXPECT_GT(r.inflow, 10.0);   // green water came on deck
+  EXPECT_GT(r.outflow, 1.0);   // and left over the edges
+  EXPECT_LT(r.mass_error, 1e-12);
+  ASSERT_TRUE(fs::exists(out));
+  ASSERT_TRUE(fs::exists(dftest::tmp_dir() / "deckflow_head.xdmf"));
+  gw::h5::Reader f(out, "greenwater.deckflow");
+  gw::h5::Dims d;
+  auto t = f.read_f64("/time");
+  EXPECT_EQ(t.size(), 161u);
+  auto deckF = f.read_f64("/surfaces/deck/force", &d, 2);
+  auto bhF = f.read_f64("/surfaces/bulkhead/force");
+  auto bwF = f.read_f64("/surfaces/bulwark_port/force");
+  auto bwS = f.read_f64("/surfaces/bulwark_stbd/force");
+  double mdeck = 0, mbh = 0, mport = 0, mstbd = 0;
+  for (double v : deckF) mdeck = std::max(mdeck, v);
+  for (double v : bhF) mbh = std::max(mbh, v);
+  for (double v : bwF) mport = std::max(mport, v);
+  for (double v : bwS) mstbd = std::max(mstbd, v);
+  EXPECT_GT(mdeck, 1e3);
+  EXPECT_GT(mbh, 1e3);  // water reached the bulkhead
+  EXPECT_GT(mport, 0.0);
+  // Head seas and a symmetric deck: port and starboard bulwark loads agree closely.
+  EXPECT_NEAR(mport, mstbd, 1e-6 * mport);
+  auto vol = f.read_f64("/budget/volume"), in = f.read_f64("/budget/inflow"), outv = f.read_f64("/budget/outflow");
+  EXPECT_LT(std::abs(vol.back() - in.back() + outv.back()), 1e-12 * in.back());
+  EXPECT_TRUE(f.has("/validity/depth_exceeded"));
+  EXPECT_TRUE(f.has("/deck_edge/relative_elevation"));
+  EXPECT_TRUE(f.has("/fields/h"));
+  // Deck-edge point accelerations copied for loads: heave + pitch, a_z = z'' - x theta'' (small angles).
+  auto acc = f.read_f64("/deck_edge/acceleration", &d, 3);
+  auto pts = f.read_f64("/deck_edge/points");
+  gw::h5::Reader m(motion, "greenwater.motion");
+  auto ma = m.read_f64("/body/acceleration"), al = m.read_f64("/body/alpha"), eu = m.read_f64("/body/euler");
+  const size_t np = d[1], k = 37, p = 3;
+  const double th = eu[3 * k + 1];
+  const Eigen::Vector3d aO = gw::deckflow::rotation(Eigen::Vector3d(0, th, 0)).transpose() *
+                             Eigen::Vector3d(0, 0, ma[3 * k + 2]);
+  const Eigen::Vector3d rp(pts[3 * p], pts[3 * p + 1], pts[3 * p + 2]);
+  const Eigen::Vector3d om(0, m.read_f64("/body/omega")[3 * k + 1], 0), alv(0, al[3 * k + 1], 0);
+  const Eigen::Vector3d aP = aO + alv.cross(rp) + om.cross(om.cross(rp));
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(acc[(k * np + p) * 3 + c], aP[c], 1e-12);
+}
+
+TEST(StageMotion, BadInputs) {
+  const gw::DeckModel deck = test_deck();
+  fs::path motion = write_motion("motion_ok.h5", deck, 2.0);
+  fs::path out = dftest::tmp_dir() / "deckflow_bad.h5";
+  fs::remove(out);
+  auto prov = gw::Provenance::make("deckflow", "test");
+  // Motion file without deck-edge data: BadFile (exit 4), no output.
+  fs::path noedge = write_motion("motion_noedge.h5", deck, 2.0, false);
+  EXPECT_THROW(run_deck(deck, noedge, options(out), prov), gw::BadFile);
+  EXPECT_FALSE(fs::exists(out));
+  // Deck outline that does not close (station arrays of different lengths).
+  gw::DeckModel open = deck;
+  open.half_breadth.pop_back();
+  EXPECT_THROW(run_deck(open, motion, options(out), prov), gw::BadInput);
+  EXPECT_FALSE(fs::exists(out));
+  // Bulkhead outside the deck.
+  gw::DeckModel outside = deck;
+  outside.walls[0].a = {90.0, -5.0}, outside.walls[0].b = {90.0, 5.0};
+  try {
+    run_deck(outside, motion, options(out), prov);
+    ADD_FAILURE() << "no error";
+  } catch (const gw::BadInput& e) {
+    EXPECT_NE(std::string(e.what()).find("deck.walls[0]"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(out));
+  // CFL limit that cannot be met within the allowed sub-steps: NumericalFailure (exit 5), no output.
+  fs::path wet = write_motion("motion_cfl.h5", deck, 16.0);
+  DeckRunOptions o = options(out);
+  o.params.max_substeps = 2;
+  EXPECT_THROW(run_deck(deck, wet, o, prov), gw::NumericalFailure);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out.string() + ".tmp"));
+}
