@@ -9,11 +9,6 @@
 
 namespace gw::deckflow {
 
-// TEMPORARY until gw::load_ship lands on main (hull helper): then call gw::load_ship.
-static Ship load_ship_for_deckflow(const std::string& path) {
-  throw Error(Exit::usage, "--ship " + path + ": gw::load_ship is not in this build yet");
-}
-
 void add_options(CLI::App& app, CliOptions& o) {
   app.add_option("--ship", o.ship, "Ship file (data/ships/NAME.toml)");
   app.add_option("--motion", o.motion, "Motion file (greenwater.motion schema)");
@@ -58,7 +53,7 @@ int run(const CliOptions& o, Provenance prov) {
   if (o.ship.empty() || o.motion.empty() || o.out.empty())
     throw Error(Exit::usage, "need --ship SHIP.toml --motion motion.h5 --out deckflow.h5, or the scenario subcommand "
                              "(see deckflow --help)");
-  Ship ship = load_ship_for_deckflow(o.ship);
+  Ship ship = load_ship(o.ship);
   prov.add_input(o.ship);
   prov.resolved_inputs = ship.resolved;
   DeckRunOptions ro;
