@@ -9,6 +9,7 @@
 
 #include "gw/errors.h"
 #include "gw/h5.h"
+#include "gw/mesh_io.h"
 #include "gw/motion/bodies.h"
 #include "gw/motion/hydro_run.h"
 #include "gw/motion/rao.h"
@@ -103,4 +104,20 @@ TEST(HydroStage, BadInputLeavesNoOutput) {
   o.heading = {std::numbers::pi};
   EXPECT_THROW(run_rao(o, prov), gw::BadFile);
   EXPECT_FALSE(fs::exists(d / "rao_bad.h5"));
+}
+
+TEST(HydroStage, GdfHalfMeshGivesTheSameAnswer) {
+  // The WAMIT GDF route (ISY = 1 half mesh) through the hull helper's reader.
+  fs::path d = tmpdir(), g = d / "hemi.gdf";
+  gw::Mesh m = bodies::hemisphere(1.0, 6, 10, true);
+  gw::write_gdf(m, g);
+  gw::Mesh back = gw::read_mesh(g);
+  EXPECT_TRUE(back.half_y);
+  BemOptions o;
+  o.rho = 1000.0;
+  o.omega = {1.5};
+  o.heading = {std::numbers::pi};
+  BemResult a = solve_bem(m, o), b = solve_bem(back, o);
+  EXPECT_NEAR(b.A[0](2, 2), a.A[0](2, 2), 1e-6 * a.A[0](2, 2));
+  EXPECT_NEAR(b.B[0](2, 2), a.B[0](2, 2), 1e-6 * a.B[0](2, 2));
 }
