@@ -275,7 +275,18 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
     if (failed) continue;
     const double omega = opt.omega[iw], K = omega * omega / g;
     const int nm = static_cast<int>(modes.size());
-    std::vector<MatC> M(nm, MatC(Nh, Nh)), S(nm, opt.potential ? MatC(Nh, Nb) : MatC(Nb, Nh));
+    // Per-thread buffers reused across frequencies: fresh 8 MB matrices per frequency cost
+    // as much kernel time (page faults) as a third of the assembly.
+    thread_local std::vector<MatC> M, S;
+    M.resize(nm);
+    S.resize(nm);
+    for (int m = 0; m < nm; ++m) {
+      M[m].resize(Nh, Nh);
+      if (opt.potential)
+        S[m].resize(Nh, Nb);
+      else
+        S[m].resize(Nb, Nh);
+    }
     for (int i = 0; i < Nh; ++i) {
       const Vec3 x = srcs[i].p.c;
       const Vec3 n = srcs[i].p.n;
@@ -363,7 +374,7 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
         rhs = S[m] * v;
         rhs.topRows(Nb) *= -1.0;
       }
-      Eigen::PartialPivLU<MatC> lu(M[m]);
+      Eigen::PartialPivLU<Eigen::Ref<MatC>> lu(M[m]);  // in place: M[m] is rebuilt next frequency
       MatC sigma = lu.solve(rhs);
       if (!sigma.allFinite()) {
 #pragma omp critical
