@@ -1,5 +1,7 @@
 #include "gw/deckflow/deck.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -337,6 +339,8 @@ DeckRunResult run_deck(const DeckModel& deck, const fs::path& motion_file, const
   rec.record();
   Progress prog("deckflow", mi.t.back());
   DeckRunResult res;
+  timespec c0;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
   for (size_t k = 1; k < mi.n_time(); ++k) {
     s.reset_interval(false);
     s.advance_to(mi.t[k]);
@@ -345,6 +349,10 @@ DeckRunResult run_deck(const DeckModel& deck, const fs::path& motion_file, const
     prog.update(s.time());
   }
   prog.finish();
+  timespec c1;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
+  res.run_cpu_s = double(c1.tv_sec - c0.tv_sec) + 1e-9 * double(c1.tv_nsec - c0.tv_nsec);
+  res.timing = s.timing();
   res.mass_error = rec.mass_error();
   res.substeps = s.total_substeps();
   res.inflow = s.inflow(), res.outflow = s.outflow();

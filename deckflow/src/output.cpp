@@ -27,6 +27,7 @@ void Recorder::record() {
   in_.push_back(s_.inflow());
   out_.push_back(s_.outflow());
   clip_.push_back(s_.clipped());
+  film_.push_back(s_.film());
   maxd_.push_back(st.max_depth);
   mingn_.push_back(st.min_gn);
   dex_.push_back(st.depth_exceeded ? 1 : 0);
@@ -38,7 +39,7 @@ void Recorder::record() {
 double Recorder::mass_error() const {
   if (vol_.empty()) return 0;
   const double v0 = s_.initial_volume();
-  const double err = std::abs(vol_.back() - v0 - in_.back() + out_.back());
+  const double err = std::abs(vol_.back() - v0 - in_.back() + out_.back() + film_.back());
   const double scale = std::max({v0, in_.back(), vol_.back(), out_.back(), 1e-300});
   return err / scale;
 }
@@ -118,6 +119,7 @@ void Recorder::write(h5::Writer& w, const std::string& case_name,
   w.write("/budget/inflow", in_);
   w.write("/budget/outflow", out_);
   w.write("/budget/clipped", clip_);
+  w.write("/budget/film_drained", film_);
   w.write("/validity/max_depth", maxd_);
   w.write("/validity/depth_exceeded", dex_.data(), {nt});
   w.write("/validity/min_gn", mingn_);

@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -11,6 +13,15 @@
 #include "gw/errors.h"
 
 namespace gw::deckflow {
+
+namespace {
+// CPU time of the calling thread (the phase timers are diagnostics for bench/, not results).
+double thread_cpu() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+}  // namespace
 
 std::vector<BoundaryFace> Domain::boundary_candidates() const {
   std::vector<BoundaryFace> out;
@@ -109,6 +120,9 @@ struct Solver::Impl {
   double ax_ref = 0, ay_ref = 0, gn_ref = 9.81;
   double in_rate = 0, out_rate = 0;
   int r0 = 0, r1 = -1;
+  Timing timing;
+  std::vector<double> load_d, load_w, load_ww;  // loads_update() buffers
+  mutable std::vector<size_t> pcell;            // padded index of each deck panel
   size_t P(int i, int j) const { return size_t(j + 2) * NX + size_t(i + 2); }
 };
 
@@ -178,7 +192,7 @@ void Solver::set_state(const std::vector<double>& h, const std::vector<double>& 
       m.hv[k] = f && m.h[k] > p_.h_min ? hv[s] : 0.0;
     }
   v0_ = volume();
-  inflow_ = outflow_ = clipped_ = 0;
+  inflow_ = outflow_ = clipped_ = film_ = 0;
 }
 
 void Solver::set_at_rest(double level) {
@@ -259,6 +273,12 @@ static StageOut compute_fluxes(Solver::Impl& m, const Domain& d, const Params& p
   const double hmin = p.h_min, gfloor = p.gn_floor;
   const int NX = m.NX;
   const int jp0 = std::max(-2, m.r0 - 2), jp1 = std::min(m.ny + 1, m.r1 + 2);
+  double tc = thread_cpu();
+  auto lap = [&](double& acc) {
+    const double n = thread_cpu();
+    acc += n - tc;
+    tc = n;
+  };
   // 1. primitives, effective bed, normal gravity
 #pragma omp parallel for num_threads(m.nt) schedule(static)
   for (int j = jp0; j <= jp1; ++j) {
@@ -295,6 +315,7 @@ static StageOut compute_fluxes(Solver::Impl& m, const Domain& d, const Params& p
     m.rowmin[j + 2] = mn;
   }
   for (int j = jp0; j <= jp1; ++j) so.min_gn = std::min(so.min_gn, m.rowmin[j + 2]);
+  lap(m.timing.primitives);
   // 2. limited slopes where the whole stencil is wet (first order next to dry cells and walls)
   if (p.order >= 2) {
     const int js0 = std::max(-1, m.r0 - 1), js1 = std::min(m.ny, m.r1 + 1);
@@ -331,6 +352,7 @@ static StageOut compute_fluxes(Solver::Impl& m, const Domain& d, const Params& p
       }
     }
   }
+  lap(m.timing.slopes);
   // 3. x-faces of the active rows: face k lies between cells k and k + 1
   const double* __restrict gn = m.gn.data();
 #pragma omp parallel for num_threads(m.nt) schedule(static)
@@ -360,6 +382,7 @@ static StageOut compute_fluxes(Solver::Impl& m, const Domain& d, const Params& p
     }
     m.rowmax_x[j + 2] = smax;
   }
+  lap(m.timing.faces);
   // 4. y-faces: face k lies between cells k and k + NX (rows r and r + 1)
 #pragma omp parallel for num_threads(m.nt) schedule(static)
   for (int j = m.r0 - 1; j <= m.r1; ++j) {
@@ -391,6 +414,7 @@ static StageOut compute_fluxes(Solver::Impl& m, const Domain& d, const Params& p
   double sx = 0, sy = 0;
   for (int j = m.r0; j <= m.r1; ++j) sx = std::max(sx, m.rowmax_x[j + 2]);
   for (int j = m.r0 - 1; j <= m.r1; ++j) sy = std::max(sy, m.rowmax_y[j + 2]);
+  lap(m.timing.faces);
   // 5. boundary faces (exact Riemann solutions), in list order
   if (env.n_edge_points() > 0) env.edge(t, m.elev.data(), m.evx.data(), m.evy.data());
   double bs = 0;
@@ -458,13 +482,15 @@ static StageOut compute_fluxes(Solver::Impl& m, const Domain& d, const Params& p
     // Boundary wave speeds (the wall and edge states move at most at |un| + 2c).
     bs = std::max(bs, std::max(std::abs(un), std::abs(f.in_un)) + 2.0 * std::sqrt(g * std::max(h, hext)));
   }
-  so.rate = sx / d.dx + sy / d.dy;
-  so.rate = std::max(so.rate, bs / std::min(d.dx, d.dy));
+  // Boundary faces: their states move at most at |un| + 2c; a cell may have two of them.
+  so.rate = std::max(sx / d.dx + sy / d.dy, bs * (1.0 / d.dx + 1.0 / d.dy));
+  lap(m.timing.boundary);
   return so;
 }
 
 // u_out = a * u_base + b * (u + dt L(u)) for the active rows; returns the clipped volume.
 static double update(Solver::Impl& m, const Domain& d, const Params& p, double dt, bool second) {
+  const double tc = thread_cpu();
   const int NX = m.NX;
   const double rx = dt / d.dx, ry = dt / d.dy;
   const Field& F = m.F;
@@ -523,6 +549,7 @@ static double update(Solver::Impl& m, const Domain& d, const Params& p, double d
   }
   double c = 0;
   for (int j = m.r0; j <= m.r1; ++j) c += m.rowbuf[j + 2];
+  m.timing.update += thread_cpu() - tc;
   return c * d.dx * d.dy;
 }
 
@@ -531,31 +558,47 @@ void Solver::advance_to(double T) {
   if (!(T > t_)) return;
   long steps = 0;
   double dt_cap = 1e300;
+  // Deck-edge faces where the sea may exceed the crest during [t, T] (relative elevation is
+  // linear in time between motion samples, so both ends decide), and prescribed inflows.
+  int jin0 = m.ny, jin1 = -1;
+  if (env_.n_edge_points() > 0) {
+    std::vector<double> ea(m.elev.size()), eb(m.elev.size()), dum(m.elev.size());
+    env_.edge(t_, ea.data(), dum.data(), dum.data());
+    env_.edge(T, eb.data(), dum.data(), dum.data());
+    for (const auto& f : d_.faces)
+      if (f.kind == FaceKind::edge && f.edge_a >= 0) {
+        const double a = f.edge_w * ea[f.edge_a] + (1 - f.edge_w) * ea[f.edge_b] - f.crest;
+        const double b = f.edge_w * eb[f.edge_a] + (1 - f.edge_w) * eb[f.edge_b] - f.crest;
+        if (a > 0 || b > 0) jin0 = std::min(jin0, f.j), jin1 = std::max(jin1, f.j);
+      }
+  }
+  for (const auto& f : d_.faces)
+    if (f.kind == FaceKind::inflow && f.in_h > 0) jin0 = std::min(jin0, f.j), jin1 = std::max(jin1, f.j);
+  const bool inflow_possible = jin1 >= 0;
   // Rows of boundary faces that can bring water in whatever the deck holds.
   while (t_ < T) {
     // Active rows: rows holding water, widened by the stencil and the distance water can
     // travel in one step (< 1 cell per stage), plus rows where inflow is possible.
     int jmin = m.ny, jmax = -1;
+    double hmax = 0;
     for (int j = 0; j < m.ny; ++j) {
       const double* h = m.h.data() + m.P(0, j);
-      bool any = false;
-      for (int i = 0; i < m.nx; ++i) any |= h[i] > 0.0;
-      if (any) jmin = std::min(jmin, j), jmax = std::max(jmax, j);
+      double mx = 0;
+      for (int i = 0; i < m.nx; ++i) mx = std::max(mx, h[i]);
+      if (mx > 0) jmin = std::min(jmin, j), jmax = std::max(jmax, j);
+      hmax = std::max(hmax, mx);
     }
-    if (env_.n_edge_points() > 0) {
-      std::vector<double> ea(m.elev.size()), eb(m.elev.size()), dum(m.elev.size());
-      env_.edge(t_, ea.data(), dum.data(), dum.data());
-      env_.edge(T, eb.data(), dum.data(), dum.data());
-      for (const auto& f : d_.faces)
-        if (f.kind == FaceKind::edge && f.edge_a >= 0) {
-          // Relative elevation is linear in time between samples, so both ends decide.
-          const double a = f.edge_w * ea[f.edge_a] + (1 - f.edge_w) * ea[f.edge_b] - f.crest;
-          const double b = f.edge_w * eb[f.edge_a] + (1 - f.edge_w) * eb[f.edge_b] - f.crest;
-          if (a > 0 || b > 0) jmin = std::min(jmin, f.j), jmax = std::max(jmax, f.j);
-        }
+    if (inflow_possible) jmin = std::min(jmin, jin0), jmax = std::max(jmax, jin1);
+    if (!inflow_possible && hmax > 0 && hmax < p_.h_min && p_.drain_film) {
+      // Only a film thinner than h_min is left (it carries no momentum and would drain over
+      // the edges forever): it is removed and booked as drained film, so the deck is dry and
+      // costs nothing until water comes again.
+      film_ += volume();
+      std::fill(m.h.begin(), m.h.end(), 0.0);
+      std::fill(m.hu.begin(), m.hu.end(), 0.0);
+      std::fill(m.hv.begin(), m.hv.end(), 0.0);
+      jmax = -1;
     }
-    for (const auto& f : d_.faces)
-      if (f.kind == FaceKind::inflow && f.in_h > 0) jmin = std::min(jmin, f.j), jmax = std::max(jmax, f.j);
     if (jmax < 0) {  // dry deck and nothing can come in: nothing to compute
       stats_.skipped_dry = true;
       t_ = T;
@@ -611,10 +654,10 @@ void Solver::deck_forces_now(std::vector<double>& force) const {
   Field F = env_.field(t_);
   force.assign(deck_cells_.size(), 0.0);
   const double A = d_.dx * d_.dy;
+  if (m.pcell.empty())
+    for (int c : deck_cells_) m.pcell.push_back(m.P(c % d_.nx, c / d_.nx));
   for (size_t n = 0; n < deck_cells_.size(); ++n) {
-    const int c = deck_cells_[n];
-    const int i = c % d_.nx, j = c / d_.nx;
-    const size_t k = m.P(i, j);
+    const size_t k = m.pcell[n];
     const double h = m.h[k];
     if (h <= 0) continue;
     const double uu = h > p_.h_min ? m.hu[k] / h : 0, vv = h > p_.h_min ? m.hv[k] / h : 0;
@@ -649,18 +692,27 @@ void Solver::wall_forces_now(std::vector<double>& force, std::vector<double>& we
   }
 }
 
+const Timing& Solver::timing() const { return m_->timing; }
+
 void Solver::loads_update() {
-  std::vector<double> fd, fw, ww;
+  const double tc = thread_cpu();
+  std::vector<double>& fd = m_->load_d;
+  std::vector<double>& fw = m_->load_w;
+  std::vector<double>& ww = m_->load_ww;
   deck_forces_now(fd);
   wall_forces_now(fw, ww);
   for (size_t n = 0; n < fd.size(); ++n) deck_fmax_[n] = std::max(deck_fmax_[n], fd[n]);
   for (size_t n = 0; n < fw.size(); ++n)
     if (fw[n] > wall_fmax_[n]) wall_fmax_[n] = fw[n], wall_wet_[n] = ww[n];
   double hm = 0;
-  for (int c : deck_cells_) hm = std::max(hm, m_->h[m_->P(c % d_.nx, c / d_.nx)]);
+  for (int j = 0; j < d_.ny; ++j) {
+    const double* h = m_->h.data() + m_->P(0, j);
+    for (int i = 0; i < d_.nx; ++i) hm = std::max(hm, h[i]);
+  }
   if (!std::isfinite(hm)) throw NumericalFailure(fmt::format("deckflow: depth is not finite at t = {} s", t_));
   stats_.max_depth = std::max(stats_.max_depth, hm);
   if (hm > p_.h_valid_max) stats_.depth_exceeded = true;
+  m_->timing.loads += thread_cpu() - tc;
 }
 
 void Solver::reset_interval(bool include_current) {

@@ -41,6 +41,9 @@ FileSchema deckflow_schema() {
       {"/budget/outflow", "f64", "[n_time]", "m^3", "none", "cumulative volume that left through the boundary since t0"},
       {"/budget/clipped", "f64", "[n_time]", "m^3", "none",
        "cumulative volume removed by clipping round-off negative depths (a diagnostic; ~1e-16 of the volume)"},
+      {"/budget/film_drained", "f64", "[n_time]", "m^3", "none",
+       "cumulative volume of residual film (every depth < h_min, no inflow possible) removed to end an event; "
+       "budget: volume = V0 + inflow - outflow - film_drained"},
       {"/validity/max_depth", "f64", "[n_time]", "m", "none", "maximum depth on deck over the sub-steps of the step"},
       {"/validity/depth_exceeded", "u8", "[n_time]", "1", "none",
        "1 where max_depth exceeded the shallow-water limit (root attribute h_valid_max)"},
@@ -81,7 +84,7 @@ FileSchema deckflow_schema() {
       {"/", "order", "i64", "1", "spatial order (1 or 2)"},
       {"/", "dx", "f64", "m", "cell size in x"},
       {"/", "dy", "f64", "m", "cell size in y"},
-      {"/", "mass_error", "f64", "1", "|V_end - V_0 - inflow + outflow| / max(V_0, inflow, V_end, tiny) over the run"},
+      {"/", "mass_error", "f64", "1", "|V_end - V_0 - inflow + outflow + film_drained| / max(V_0, inflow, outflow, V_end) over the run"},
   };
   s.notes = {"Groups under /surfaces are named from gw::schema::surface_group_names(): deck, bulwark_port, "
              "bulwark_stbd, bulkhead, bulkhead_aft, house_side_port, house_side_stbd; a ship has a subset.",

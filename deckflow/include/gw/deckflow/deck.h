@@ -83,6 +83,8 @@ struct DeckRunResult {
   long substeps = 0;
   double max_volume = 0, inflow = 0, outflow = 0;
   int deck_cells = 0;
+  Timing timing;
+  double run_cpu_s = 0;  // CPU seconds of the calling thread for the time loop
 };
 
 DeckRunResult run_deck(const DeckModel& deck, const std::filesystem::path& motion_file, const DeckRunOptions& opt,

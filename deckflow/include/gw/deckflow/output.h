@@ -27,7 +27,7 @@ class Recorder {
   std::vector<double> t_, ft_;
   std::vector<float> fh_, fhu_, fhv_;
   std::vector<double> deck_f_, wall_f_, wall_w_;
-  std::vector<double> vol_, in_, out_, clip_, maxd_, mingn_;
+  std::vector<double> vol_, in_, out_, clip_, film_, maxd_, mingn_;
   std::vector<uint8_t> dex_, gnn_;
   std::vector<int32_t> subs_;
 };

@@ -80,6 +80,7 @@ struct Params {
   double gn_floor = 0.05 * 9.81;  // m/s^2: g_n is clamped to at least this in the flux (g_n <= 0 flagged)
   double h_valid_max = no_crest;  // m: deeper water flags the shallow-water assumption as violated
   long max_substeps = 200000;     // per advance_to() call; more -> NumericalFailure (CFL not met)
+  bool drain_film = true;         // remove a film < h_min when nothing else is on deck (booked in film())
   int threads = 0;                // 0: OpenMP default
 };
 
@@ -112,6 +113,11 @@ struct IntervalStats {
   bool skipped_dry = false;    // at least part of the interval was skipped (no water, no inflow)
 };
 
+// CPU seconds of the calling thread per phase (diagnostics printed by bench/deckflow.cpp).
+struct Timing {
+  double primitives = 0, slopes = 0, faces = 0, boundary = 0, update = 0, loads = 0;
+};
+
 class Solver {
  public:
   Solver(Domain d, Params p, const Environment& env);
@@ -137,14 +143,17 @@ class Solver {
   // Advances to t_target (> time()) with CFL-adaptive sub-steps, the last landing on it.
   void advance_to(double t_target);
 
-  // Mass budget (m^3) since construction: volume now, cumulative inflow and outflow through
-  // boundary faces, and water removed by clipping round-off negatives (should be ~0).
+  // Mass budget (m^3) since set_state(): volume now, cumulative inflow and outflow through
+  // boundary faces, the drained film, and water removed by clipping round-off negatives
+  // (should be ~0; it is not part of the budget, so a positivity failure shows as mass error).
   double volume() const;
   double initial_volume() const { return v0_; }
   double inflow() const { return inflow_; }
   double outflow() const { return outflow_; }
   double clipped() const { return clipped_; }
+  double film() const { return film_; }  // drained residual film (Params::drain_film)
   long total_substeps() const { return total_steps_; }
+  const Timing& timing() const;
 
   // Loads. Deck panel k is the k-th fluid cell in row-major order.
   int n_deck_panels() const { return int(deck_cells_.size()); }
@@ -168,7 +177,7 @@ class Solver {
   const Environment& env_;
   Impl* m_;
   double t_ = 0;
-  double v0_ = 0, inflow_ = 0, outflow_ = 0, clipped_ = 0;
+  double v0_ = 0, inflow_ = 0, outflow_ = 0, clipped_ = 0, film_ = 0;
   long total_steps_ = 0;
   std::vector<int> deck_cells_;
   std::vector<double> deck_fmax_, wall_fmax_, wall_wet_;

@@ -1,0 +1,182 @@
+// deckflow benchmarks (issue 4, "Speed"): second-order scheme throughput on a large dam break
+// at 1 and 2 threads, and a 30-minute deck run driven by a motion file. Prints figures only.
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "gw/deckflow/deck.h"
+#include "gw/deckflow/scenario.h"
+#include "gw/deckflow/solver.h"
+#include "gw/h5.h"
+#include "gw/units.h"
+
+using namespace gw::deckflow;
+namespace fs = std::filesystem;
+
+namespace {
+
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+// Square tank of n x n cells (1 m), a 10 m column over a quarter of it, 1 m elsewhere.
+struct DamBreak {
+  Domain d;
+  std::vector<double> h, z;
+  explicit DamBreak(int n) {
+    d.nx = d.ny = n;
+    d.dx = d.dy = 1.0;
+    d.fluid.assign(size_t(n) * n, 1);
+    d.zb.assign(d.fluid.size(), 0.0);
+    d.faces = d.boundary_candidates();  // closed tank: reflecting walls
+    h.assign(d.fluid.size(), 1.0);
+    z.assign(d.fluid.size(), 0.0);
+    for (int j = 0; j < n / 2; ++j)
+      for (int i = 0; i < n / 2; ++i) h[size_t(j) * n + i] = 10.0;
+  }
+};
+
+void dam_break(int n, int threads, double t_sim) {
+  DamBreak b(n);
+  ScenarioGravity g;
+  Params p;
+  p.threads = threads;
+  Solver s(b.d, p, g);
+  s.set_state(b.h, b.z, b.z);
+  s.advance_to(0.02);  // warm-up
+  const long st0 = s.total_substeps();
+  const double t0 = now();
+  s.advance_to(0.02 + t_sim);
+  const double el = now() - t0;
+  const long steps = s.total_substeps() - st0;
+  const double cells = double(n) * n;
+  const Timing& T = s.timing();
+  std::printf("dam break %5d^2 cells, %d thread(s): %5ld steps in %7.3f s wall: %7.1f M cell updates/s "
+              "(one update = one cell through both RK2 stages)\n",
+              n, threads, steps, el, cells * steps / el / 1e6);
+  std::printf("    main-thread CPU s: primitives %.3f, slopes %.3f, faces %.3f, boundary %.3f, update %.3f, loads %.3f\n",
+              T.primitives, T.slopes, T.faces, T.boundary, T.update, T.loads);
+}
+
+// A CG47-like forward deck (about the bow 55 m of a 161 m cruiser) and 30 min of harmonic
+// heave and pitch in a regular head sea, written as motion.h5.
+fs::path deck_motion(const gw::DeckModel& deck, double duration, double dt) {
+  const double a = 3.0, lambda = 160.0, U = 10.0, k = 2 * gw::units::pi / lambda, w = std::sqrt(9.81 * k),
+               we = w + k * U;
+  const double za = 1.2, tha = 0.045;
+  std::vector<double> t;
+  for (long i = 0; i * dt <= duration + 1e-9; ++i) t.push_back(double(i) * dt);
+  const size_t nt = t.size();
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<int32_t> side;
+  std::vector<double> nrm;
+  for (int s : {+1, -1})
+    for (double x = deck.x.front(); x < deck.x.back() - 0.1; x += 2.0) {
+      pts.emplace_back(x, s * deck_half_breadth(deck, x), deck_z_side(deck, x));
+      side.push_back(s);
+      nrm.insert(nrm.end(), {0.0, double(s)});
+    }
+  pts.emplace_back(deck.x.back(), 0.0, deck_z_side(deck, deck.x.back()));
+  side.push_back(0);
+  nrm.insert(nrm.end(), {1.0, 0.0});
+  const size_t np = pts.size();
+  std::vector<double> pos(nt * 3, 0), vel(nt * 3, 0), acc(nt * 3, 0), eu(nt * 3, 0), er(nt * 3, 0), ea(nt * 3, 0),
+      rel(nt * np), wv(nt * np * 3, 0), pf;
+  for (auto& p : pts) pf.insert(pf.end(), {p.x(), p.y(), p.z()});
+  for (size_t i = 0; i < nt; ++i) {
+    // Irregular-looking: two components, the second at 1.3 we.
+    const double ph = we * t[i], ph2 = 1.3 * we * t[i] + 1.0;
+    const double z = -za * (std::cos(ph + k * 40) + 0.4 * std::cos(ph2));
+    const double th = tha * (std::cos(ph + k * 60) + 0.4 * std::cos(ph2 + 0.5));
+    pos[3 * i + 2] = z;
+    vel[3 * i + 2] = za * we * (std::sin(ph + k * 40) + 0.52 * std::sin(ph2));
+    acc[3 * i + 2] = za * we * we * (std::cos(ph + k * 40) + 0.676 * std::cos(ph2));
+    eu[3 * i + 1] = th;
+    er[3 * i + 1] = -tha * we * (std::sin(ph + k * 60) + 0.52 * std::sin(ph2 + 0.5));
+    ea[3 * i + 1] = -tha * we * we * (std::cos(ph + k * 60) + 0.676 * std::cos(ph2 + 0.5));
+    for (size_t p = 0; p < np; ++p) {
+      const Eigen::Vector3d& r = pts[p];
+      const double xs = r.x() * std::cos(th) + r.z() * std::sin(th);
+      const double zs = z - r.x() * std::sin(th) + r.z() * std::cos(th);
+      const double phase = k * xs + we * t[i];
+      rel[i * np + p] = a * (std::cos(phase) + 0.4 * std::cos(1.3 * phase + 1.0)) - zs;
+      wv[(i * np + p) * 3] = -a * w * std::cos(phase);
+      wv[(i * np + p) * 3 + 2] = -a * w * std::sin(phase);
+    }
+  }
+  fs::path path = fs::temp_directory_path() / "gw_bench_deckflow_motion.h5";
+  gw::h5::Writer wr(path, "greenwater.motion", gw::Provenance::make("bench_deckflow", ""));
+  wr.write("/time", t);
+  wr.write("/body/position", pos.data(), {nt, 3});
+  wr.write("/body/velocity", vel.data(), {nt, 3});
+  wr.write("/body/acceleration", acc.data(), {nt, 3});
+  wr.write("/body/euler", eu.data(), {nt, 3});
+  wr.write("/body/euler_rate", er.data(), {nt, 3});
+  wr.write("/body/euler_accel", ea.data(), {nt, 3});
+  wr.write("/body/omega", er.data(), {nt, 3});
+  wr.write("/body/alpha", ea.data(), {nt, 3});
+  wr.write("/deck_edge/points", pf.data(), {np, 3});
+  wr.write("/deck_edge/side", side);
+  wr.write("/deck_edge/normal", nrm.data(), {np, 2});
+  wr.write("/deck_edge/relative_elevation", rel.data(), {nt, np});
+  wr.write("/deck_edge/water_velocity", wv.data(), {nt, np, 3});
+  wr.attr("/", "ship", std::string("cg47-like"));
+  wr.attr("/", "speed_ms", U);
+  wr.attr("/", "heading_rad", gw::units::pi);
+  wr.attr("/", "g", 9.81);
+  wr.attr("/", "rho", 1025.0);
+  wr.commit();
+  return path;
+}
+
+gw::DeckModel cg47_like_deck() {
+  gw::DeckModel d;
+  d.x = {25.0, 40.0, 55.0, 68.0, 80.5};
+  d.half_breadth = {8.6, 8.0, 6.4, 3.6, 0.4};
+  d.z_side = {6.4, 6.9, 7.6, 8.4, 9.3};
+  d.camber_m = 0.25;
+  d.x_aft_m = 25.0;
+  d.walls.push_back({"bulkhead", {25.0, -6.0}, {25.0, 6.0}, 4.0, {1.0, 0.0}});
+  return d;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double duration = argc > 1 ? std::atof(argv[1]) : 1800.0;  // deck run, s
+  std::printf("deckflow benchmarks (2nd order MUSCL-MC + HLLC + hydrostatic reconstruction + SSP-RK2, double)\n");
+  std::printf("OpenMP max threads: %d\n", omp_get_max_threads());
+  for (int n : {256, 1024}) {
+    const double t_sim = n >= 1024 ? 0.3 : 1.0;
+    dam_break(n, 1, t_sim);
+    dam_break(n, 2, t_sim);
+  }
+  const gw::DeckModel deck = cg47_like_deck();
+  const double dt = 0.1;
+  fs::path motion = deck_motion(deck, duration, dt);
+  DeckRunOptions o;
+  o.grid.target_cells = 2500;
+  o.params.threads = 1;
+  const double t0 = now();
+  DeckRunResult r = run_deck(deck, motion, o, gw::Provenance::make("bench", ""));
+  const double el = now() - t0;
+  std::printf("%.0f-s deck run (CG47-like bow deck, %d deck cells, motion step %.2f s, 1 thread): %.2f s wall "
+              "(goal <= 5 s for 1800 s), %ld sub-steps, max volume %.1f m^3, inflow %.1f m^3, mass error %.1e\n",
+              duration, r.deck_cells, dt, el, r.substeps, r.max_volume, r.inflow, r.mass_error);
+  std::printf("    time loop CPU %.2f s: primitives %.3f, slopes %.3f, faces %.3f, boundary %.3f, update %.3f, loads %.3f\n",
+              r.run_cpu_s, r.timing.primitives, r.timing.slopes, r.timing.faces, r.timing.boundary, r.timing.update,
+              r.timing.loads);
+  fs::path out = fs::temp_directory_path() / "gw_bench_deckflow.h5";
+  o.out = out;
+  o.field_every = 10;
+  const double t1 = now();
+  run_deck(deck, motion, o, gw::Provenance::make("bench", ""));
+  std::printf("  the same run writing deckflow.h5 (fields every 10th motion step): %.2f s wall\n", now() - t1);
+  fs::remove(motion);
+  fs::remove(out);
+  fs::path x = out;
+  fs::remove(x.replace_extension(".xdmf"));
+  return 0;
+}
