@@ -73,13 +73,16 @@ inline void face_flux(double etaL, double hL, double unL, double utL, double hcL
   const double cL = std::sqrt(g * hLs), cR = std::sqrt(g * hRs);
   const double ustar = 0.5 * (unL + unR) + (cL - cR);
   const double cstar = 0.5 * (cL + cR) + 0.25 * (unL - unR);
-  // A side shallower than hdry counts as dry for the wave speeds (front speed u + 2c), so the
-  // near-empty cells ahead of a wet/dry front do not slow it down.
+  // A side shallower than hdry counts as dry for the wave speeds (front speed u + 2c of the
+  // wet side), so the near-empty cells ahead of a wet/dry front do not slow it down. Every
+  // case bounds the speeds of both states, which keeps HLL positive.
   const bool wL = hLs > hdry, wR = hRs > hdry;
-  const double SLw = wR ? std::min(unL - cL, ustar - cstar) : unL - cL;
-  const double SRw = wL ? std::max(unR + cR, ustar + cstar) : unR + cR;
-  const double SL = wL ? SLw : unR - 2.0 * cR;
-  const double SR = wR ? SRw : unL + 2.0 * cL;
+  const double SLw = std::min(unL - cL, ustar - cstar), SRw = std::max(unR + cR, ustar + cstar);
+  const double SLl = std::min(unL - cL, unR - cR), SRl = std::max(unL + 2.0 * cL, unR + cR);  // R nearly dry
+  const double SLr = std::min(unR - 2.0 * cR, unL - cL), SRr = std::max(unR + cR, unL + cL);  // L nearly dry
+  const double SLd = std::min(unL - cL, unR - cR), SRd = std::max(unL + cL, unR + cR);        // both
+  const double SL = wL ? (wR ? SLw : SLl) : (wR ? SLr : SLd);
+  const double SR = wL ? (wR ? SRw : SRl) : (wR ? SRr : SRd);
   const double qL = hLs * unL, qR = hRs * unR;
   const double FnL = qL * unL + 0.5 * g * hLs * hLs;
   const double FnR = qR * unR + 0.5 * g * hRs * hRs;
