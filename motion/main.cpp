@@ -1,11 +1,25 @@
-// motion: thin executable over the gw_motion library.
+// motion: thin executable over the gw_motion library; one CLI11 sub-command per stage task.
+#include <functional>
+#include <iostream>
+
+#include "gw/cli_hydrostatics.h"
 #include "gw/errors.h"
+#include "gw/motion/cli.h"
+#include "gw/motion/cli_linear.h"
 #include "gw/stage.h"
 
 int main(int argc, char** argv) {
   gw::StageApp s("motion", "greenwater motion stage");
-  s.app.require_subcommand(0);
+  std::function<int()> action;
+  gw::motion::cli::add_hydro(s, action);
+  gw::motion::cli::add_rao(s, action);
+  auto hydrostatics = gw::motion::add_hydrostatics_command(s.app);
+  auto linear = gw::motion::add_linear_command(s.app);
+  s.app.require_subcommand(1);
   return gw::run_stage(s, argc, argv, [&]() -> int {
-    throw gw::Error(gw::Exit::usage, "nothing to do (see motion --help)");
+    if (hydrostatics->sub->parsed()) return gw::motion::run_hydrostatics(*hydrostatics, std::cout);
+    if (linear->sub->parsed()) return gw::motion::run_linear(*linear, s.provenance());
+    if (!action) throw gw::Error(gw::Exit::usage, "nothing to do (see motion --help)");
+    return action();
   });
 }
