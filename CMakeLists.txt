@@ -39,6 +39,7 @@ add_custom_target(gw_version_gen
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/gw_version.cpp
   COMMENT "git describe")
 
+include(cmake/stage.cmake)
 add_subdirectory(common)
 add_subdirectory(motion)
 add_subdirectory(relmotion)
