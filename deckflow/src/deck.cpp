@@ -158,26 +158,13 @@ Eigen::Vector3d MotionEnvironment::point_acceleration(size_t k, const Eigen::Vec
   return ab_[k] + m_.alpha[k].cross(r) + m_.omega[k].cross(m_.omega[k].cross(r));
 }
 
-namespace {
-double interp_station(const std::vector<double>& xs, const std::vector<double>& v, double x) {
-  if (x <= xs.front()) return v.front();
-  if (x >= xs.back()) return v.back();
-  size_t k = size_t(std::upper_bound(xs.begin(), xs.end(), x) - xs.begin());
-  const double w = (x - xs[k - 1]) / (xs[k] - xs[k - 1]);
-  return (1 - w) * v[k - 1] + w * v[k];
-}
-}  // namespace
-
+// Outside its stations the deck has no breadth (DeckModel's own interpolation holds the end values).
 double deck_half_breadth(const DeckModel& d, double x) {
   if (x < d.x.front() || x > d.x.back()) return 0.0;
-  return interp_station(d.x, d.half_breadth, x);
+  return d.half_breadth_at(x);
 }
-double deck_z_side(const DeckModel& d, double x) { return interp_station(d.x, d.z_side, x); }
-double deck_z(const DeckModel& d, double x, double y) {
-  const double b = deck_half_breadth(d, x);
-  const double e = b > 0 ? std::min(1.0, std::abs(y) / b) : 1.0;
-  return deck_z_side(d, x) + d.camber_m * (1.0 - e * e);
-}
+double deck_z_side(const DeckModel& d, double x) { return d.z_side_at(x); }
+double deck_z(const DeckModel& d, double x, double y) { return d.z_deck(x, y); }
 
 Domain build_deck_domain(const DeckModel& deck, const MotionInput& motion, const DeckGridOptions& opt) {
   const std::string file = opt.ship_file.empty() ? "ship" : opt.ship_file;
