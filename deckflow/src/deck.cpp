@@ -223,6 +223,7 @@ Domain build_deck_domain(const DeckModel& deck, const MotionInput& motion, const
     if (!(W.height_m > 0)) throw BadInput(file, fmt::format("deck.walls[{}].height_m", w), "a height > 0 m");
     const Eigen::Vector2d ab = W.b - W.a;
     const double L2 = ab.squaredNorm();
+    const double hn = std::abs(W.normal.x()) * d.dx + std::abs(W.normal.y()) * d.dy;
     for (int j = 0; j < d.ny; ++j)
       for (int i = 0; i < d.nx; ++i) {
         const size_t k = size_t(j) * d.nx + i;
@@ -231,7 +232,9 @@ Domain build_deck_domain(const DeckModel& deck, const MotionInput& motion, const
         const double t = L2 > 0 ? (c - W.a).dot(ab) / L2 : 0.0;
         const double s = (c - W.a).dot(W.normal);
         const double along = std::sqrt(L2) * (t < 0 ? -t : (t > 1 ? t - 1 : 0));
-        if (s < 0 && s > -0.75 * tol && along < 0.5 * tol) d.fluid[k] = 0, solid_wall[k] = int(w), d.zb[k] = 0;
+        // A half-open band one cell deep behind the wall holds exactly one cell centre per
+        // row or column wherever the wall falls between centres.
+        if (s <= 0 && s > -hn && along < 0.5 * tol) d.fluid[k] = 0, solid_wall[k] = int(w), d.zb[k] = 0;
       }
   }
   // Boundary faces.
