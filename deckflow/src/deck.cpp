@@ -12,6 +12,7 @@
 
 #include "gw/deckflow/output.h"
 #include "gw/errors.h"
+#include "gw/motion_file.h"
 #include "gw/h5.h"
 #include "gw/log.h"
 #include "gw/schema.h"
@@ -37,68 +38,39 @@ Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& a) {
 
 }  // namespace
 
+// gw::read_motion validates the file (schema, dims, monotone time, finite values, deck-edge
+// data); this only regroups it into per-time vectors.
 MotionInput read_motion(const fs::path& path) {
-  h5::Reader r(path, "greenwater.motion");
-  const std::string tgt = schema::find("greenwater.motion").make_target;
+  const MotionRecord r = gw::read_motion(path);
   MotionInput m;
   m.path = path;
-  h5::Dims d;
-  m.t = r.read_f64("/time", &d, 1);
-  const size_t nt = m.t.size();
-  if (nt < 2) throw BadFile(path.string(), "/time: at least 2 samples expected", tgt);
-  for (size_t k = 1; k < nt; ++k)
-    if (!(m.t[k] > m.t[k - 1])) throw BadFile(path.string(), "/time is not strictly increasing", tgt);
-  auto vec3 = [&](const char* p) {
-    r.expect_dims(p, {nt, 3});
-    return rows3(r.read_f64(p));
-  };
-  m.pos = vec3("/body/position");
-  m.vel = vec3("/body/velocity");
-  m.acc = vec3("/body/acceleration");
-  m.euler = vec3("/body/euler");
-  m.omega = vec3("/body/omega");
-  m.alpha = vec3("/body/alpha");
-  for (const char* p : {"/deck_edge/points", "/deck_edge/side", "/deck_edge/normal", "/deck_edge/relative_elevation",
-                        "/deck_edge/water_velocity"})
-    if (!r.has(p))
-      throw BadFile(path.string(),
-                    fmt::format("no deck-edge data ({} missing): deckflow needs the relative elevation at the deck "
-                                "edge",
-                                p),
-                    tgt);
-  m.points = rows3(r.read_f64("/deck_edge/points", &d, 2));
-  if (d[1] != 3) throw BadFile(path.string(), "/deck_edge/points: expected [n_point, 3]", tgt);
-  const size_t np = m.points.size();
-  if (np < 2) throw BadFile(path.string(), "no deck-edge data: /deck_edge/points has fewer than 2 points", tgt);
-  r.expect_dims("/deck_edge/side", {np});
-  m.side = r.read_i32("/deck_edge/side");
-  r.expect_dims("/deck_edge/normal", {np, 2});
-  auto nv = r.read_f64("/deck_edge/normal");
-  for (size_t k = 0; k < np; ++k) m.normal.emplace_back(nv[2 * k], nv[2 * k + 1]);
-  r.expect_dims("/deck_edge/relative_elevation", {nt, np});
-  m.rel_elev = r.read_f64("/deck_edge/relative_elevation");
-  r.expect_dims("/deck_edge/water_velocity", {nt, np, 3});
-  m.water_velocity = r.read_f64("/deck_edge/water_velocity");
-  for (double v : m.rel_elev)
-    if (!std::isfinite(v)) throw BadFile(path.string(), "/deck_edge/relative_elevation has non-finite values", tgt);
-  m.speed = r.attr_f64("/", "speed_ms");
-  m.g = r.attr_f64("/", "g");
-  m.rho = r.attr_f64("/", "rho");
-  m.ship = r.attr_string("/", "ship");
+  m.t = r.time;
+  m.pos = rows3(r.position);
+  m.vel = rows3(r.velocity);
+  m.acc = rows3(r.acceleration);
+  m.euler = rows3(r.euler);
+  m.omega = rows3(r.omega);
+  m.alpha = rows3(r.alpha);
+  m.points = rows3(r.edge_points);
+  if (m.points.size() < 2)
+    throw BadFile(path.string(), "no deck-edge data: /deck_edge/points has fewer than 2 points",
+                  schema::find("greenwater.motion").make_target);
+  m.side = r.edge_side;
+  for (size_t k = 0; k < m.points.size(); ++k) m.normal.emplace_back(r.edge_normal[2 * k], r.edge_normal[2 * k + 1]);
+  m.rel_elev = r.rel_elev;
+  m.water_velocity = r.water_vel;
+  m.speed = r.speed_ms;
+  m.g = r.g;
+  m.rho = r.rho;
+  m.ship = r.ship;
   return m;
-}
-
-Eigen::Matrix3d rotation(const Eigen::Vector3d& e) {
-  return (Eigen::AngleAxisd(e.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(e.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(e.x(), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
 }
 
 MotionEnvironment::MotionEnvironment(const MotionInput& m) : m_(m) {
   const size_t nt = m.n_time(), np = m.n_point();
   vrel_.resize(nt * np * 2);
   for (size_t k = 0; k < nt; ++k) {
-    const Eigen::Matrix3d Rt = rotation(m.euler[k]).transpose();
+    const Eigen::Matrix3d Rt = euler_to_matrix(m.euler[k]).transpose();
     gb_.push_back(Rt * Eigen::Vector3d(0, 0, -m.g));
     ab_.push_back(Rt * m.acc[k]);
     for (size_t p = 0; p < np; ++p) {

@@ -3,6 +3,8 @@
 // computed from that wave and motion (issue 4). Also the bad-input cases of `deckflow --motion`.
 #include <gtest/gtest.h>
 
+#include "gw/motion_file.h"
+
 #include <cmath>
 #include <filesystem>
 
@@ -177,7 +179,7 @@ TEST(StageMotion, HeaveAndPitchInHeadWave) {
   auto ma = m.read_f64("/body/acceleration"), al = m.read_f64("/body/alpha"), eu = m.read_f64("/body/euler");
   const size_t np = d[1], k = 37, p = 3;
   const double th = eu[3 * k + 1];
-  const Eigen::Vector3d aO = gw::deckflow::rotation(Eigen::Vector3d(0, th, 0)).transpose() *
+  const Eigen::Vector3d aO = gw::euler_to_matrix(Eigen::Vector3d(0, th, 0)).transpose() *
                              Eigen::Vector3d(0, 0, ma[3 * k + 2]);
   const Eigen::Vector3d rp(pts[3 * p], pts[3 * p + 1], pts[3 * p + 2]);
   const Eigen::Vector3d om(0, m.read_f64("/body/omega")[3 * k + 1], 0), alv(0, al[3 * k + 1], 0);

@@ -33,8 +33,6 @@ struct MotionInput {
 // deck-edge data or inconsistent sizes.
 MotionInput read_motion(const std::filesystem::path& path);
 
-// Rotation body -> seakeeping, R = Rz(psi) Ry(theta) Rx(phi).
-Eigen::Matrix3d rotation(const Eigen::Vector3d& euler);
 
 // Effective gravity and deck-edge forcing from a motion file, linear in time between samples.
 class MotionEnvironment : public Environment {
