@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "gw/errors.h"
+#include "gw/motion/field.h"
 #include "gw/motion/green.h"
 
 namespace gw::motion {
@@ -144,6 +145,7 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
   const int Nh = Nb + Nl, Ns = sym ? 2 * Nh : Nh;
   const double rho = opt.rho, g = opt.g;
   const Vec3 ref = opt.ref;
+  const field::Evaluator fev(body, opt);  // checks the field points before any work
 
   std::vector<Source> srcs(Ns);
   for (int j = 0; j < Nh; ++j) srcs[j].p = j < Nb ? body.panels[j] : body.lid[j - Nb];
@@ -215,6 +217,9 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
   res.vel_d.assign(nb, std::vector<std::vector<Eigen::Vector3cd>>(nw, std::vector<Eigen::Vector3cd>(np)));
   res.eta_r.assign(nw, std::vector<Eigen::Matrix<cd, 6, 1>>(np));
   res.vel_r.assign(nw, std::vector<Eigen::Matrix<cd, 3, 6>>(np));
+  res.kochin_r.assign(nw, {});
+  res.B_far.assign(nw, Eigen::Matrix<double, 6, 1>::Zero());
+  for (int t = 0; t < fev.n_theta(); ++t) res.kochin_theta.push_back(2.0 * pi * t / fev.n_theta());
 
   // Generalised normals of the half set's body panels and of their mirrors.
   std::vector<Eigen::Matrix<double, 6, 1>> gn(Nb), gnm(Nb);
@@ -357,6 +362,7 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
       }
     std::vector<MatC> phi_d(nm);  // diffraction potentials on the half body per class
     std::vector<MatC> phi_r(nm);
+    std::vector<field::ClassSolution> fsol(fev.active() ? nm : 0);  // kept for the wave field
     for (int m = 0; m < nm; ++m) {
       const auto& dofs = modes[m].second;
       int nr = static_cast<int>(dofs.size());
@@ -369,6 +375,7 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
           rhs(i, nr + ib) = v;
         }
       }
+      if (fev.active()) fsol[m] = {modes[m].first, dofs, {}, rhs.topRows(Nb)};
       if (opt.potential) {
         MatC v = rhs.topRows(Nb);
         rhs = S[m] * v;
@@ -385,6 +392,7 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
         break;
       }
       MatC phi = opt.potential ? MatC(sigma.topRows(Nb)) : MatC(S[m] * sigma);
+      if (fev.active()) fsol[m].unknowns = sigma;
       phi_r[m] = phi.leftCols(nr);
       phi_d[m] = phi.rightCols(nb);
       double f = sym ? 2.0 : 1.0;
@@ -398,6 +406,7 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
         }
     }
     if (failed) continue;
+    if (fev.active()) fev.evaluate(omega, fsol, iw, res);
     for (int ib = 0; ib < nb; ++ib) {
       double beta = opt.heading[ib];
       Vec6c fk = froude_krylov(body, rho, g, omega, beta, ref);
@@ -426,7 +435,6 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
       res.X[ib][iw] = fk + xd;
       res.X_haskind[ib][iw] = fk + xh;
     }
-    (void)np;
   }
   if (failed) throw gw::NumericalFailure(fail_msg);
   res.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();

@@ -7,6 +7,7 @@
 #include "gw/errors.h"
 #include "gw/motion/bodies.h"
 #include "gw/motion/cli.h"
+#include "gw/motion/field.h"
 #include "gw/motion/hydro_run.h"
 #include "gw/units.h"
 #include "gw/hull.h"
@@ -19,6 +20,8 @@ namespace {
 struct HydroArgs {
   std::string mesh, body, ship, out, wamit, cog = "0,0,0", gyration = "0,0,0", ref = "0,0,0", headings = "180";
   double mass = 0, rho = gw::units::rho_sea, omega_min = 0, omega_max = 0, lid_size = 2.0, lid_inset = 1.0;
+  double field_offset = 0.5;
+  bool no_deck_field = false;
   int n_omega = 0, threads = 0, stations = 64, girth = 16;
   bool no_lid = false, no_symmetry = false;
 };
@@ -74,6 +77,10 @@ void add_hydro(gw::StageApp& s, std::function<int()>& action) {
   c->add_option("--lid-size", a->lid_size, "lid panel size / median waterline panel length");
   c->add_option("--lid-inset", a->lid_inset, "gap between lid and waterline / lid panel size");
   c->add_option("--threads", a->threads, "OpenMP threads over frequencies (0: default)");
+  c->add_flag("--no-deck-field", a->no_deck_field,
+              "with --ship: no wave-field transfer functions at the deck-edge points");
+  c->add_option("--field-offset", a->field_offset,
+                "with --ship: deck-edge field points lie this many waterline panel sizes outside the waterline");
   c->callback([a, &s, &action, omin, omax, nom]() {
     bool freq_given = omin->count() + omax->count() + nom->count() > 0;
     action = [a, &s, freq_given]() -> int {
@@ -99,7 +106,14 @@ void add_hydro(gw::StageApp& s, std::function<int()>& action) {
           a->omega_max = 2.0;
           a->n_omega = 40;
         }
-        ship_echo = fmt::format("ship = \"{}\"\nstations = {}\ngirth = {}\n", a->ship, a->stations, a->girth);
+        if (!(a->field_offset > 0.0 && a->field_offset <= 10.0))
+          throw gw::BadInput("command line", "field-offset", "a number of panel sizes in (0, 10]");
+        if (!a->no_deck_field && !ship.deck.edge_points.empty()) {
+          run.bem.field_points = field::deck_edge_field_points(run.mesh, ship.deck.edge_points, a->field_offset);
+          for (const auto& e : ship.deck.edge_points) run.deck_edge_points.push_back(e.r);
+        }
+        ship_echo = fmt::format("ship = \"{}\"\nstations = {}\ngirth = {}\ndeck_field = {}\nfield_offset = {}\n",
+                                a->ship, a->stations, a->girth, !a->no_deck_field, a->field_offset);
       } else if (!freq_given) {
         throw gw::BadInput("command line", "omega-min/omega-max/n-omega", "the frequency range (required without --ship)");
       }

@@ -10,6 +10,7 @@
 
 #include "gw/errors.h"
 #include "gw/h5.h"
+#include "gw/motion/field.h"
 
 namespace gw::motion {
 
@@ -167,6 +168,22 @@ BemResult run_hydro(const HydroRun& run, const gw::Provenance& prov) {
   out.attr("/", "g", g);
   out.attr("/", "mesh", run.mesh.source);
   out.attr("/", "time_convention", std::string("exp(+i omega t)"));
+  field::write_field(out, r, run.bem.field_points, run.deck_edge_points);
+  if (!r.B_far.empty() && !r.kochin_theta.empty()) {
+    // Far-field energy check of the damping (docs/hydro.md): worst relative deviation per DOF
+    // where the damping is not negligible.
+    std::string msg;
+    for (int k = 0; k < 6; ++k) {
+      double bmax = 0, dev = 0;
+      for (size_t w = 0; w < nw; ++w) bmax = std::max(bmax, std::abs(r.B[w](k, k)));
+      for (size_t w = 0; w < nw; ++w)
+        if (std::abs(r.B[w](k, k)) > 1e-3 * bmax) dev = std::max(dev, std::abs(r.B_far[w](k) / r.B[w](k, k) - 1.0));
+      msg += fmt::format(" {:.2g} %", 100 * dev);
+    }
+    spdlog::info("hydro: far-field (Kochin) vs body-pressure damping B_kk, worst deviation per DOF:{}", msg);
+  }
+  if (!run.bem.field_points.empty())
+    spdlog::info("hydro: wave field at {} points", run.bem.field_points.size());
   if (!run.wamit_prefix.empty()) write_wamit(run.wamit_prefix, r, rho, g, 1.0);
   out.commit();
   return r;

@@ -1,6 +1,7 @@
 #include "gw/motion/rao.h"
 
 #include <cmath>
+#include <complex>
 #include <limits>
 
 #include <Eigen/Dense>
@@ -61,6 +62,35 @@ RaoResult run_rao(const RaoOptions& o, const gw::Provenance& prov) {
   const double g = in.attr_f64("/", "g");
   for (size_t k = 1; k < nw; ++k)
     if (!(omega[k] > omega[k - 1])) throw gw::BadFile(hf, "/omega is not increasing", in.path().string());
+  // Wave field at the deck-edge (or other field) points, when hydro.h5 has it.
+  const bool field = o.edge_disturbance && in.has("/field/eta_diffraction_re");
+  size_t np = 0;
+  std::vector<double> fpts, epts, edr, edi, err, eri, vdr, vdi, vrr, vri;
+  if (field) {
+    fpts = in.read_f64("/field/points", &d, 2);
+    np = d[0];
+    if (d[1] != 3) throw gw::BadFile(hf, "/field/points must be [n_point, 3]", in.path().string());
+    epts = in.has("/field/deck_edge_points") ? in.read_f64("/field/deck_edge_points") : fpts;
+    if (epts.size() != fpts.size()) throw gw::BadFile(hf, "/field/deck_edge_points must match /field/points");
+    in.expect_dims("/field/eta_diffraction_re", {nhh, nw, np});
+    in.expect_dims("/field/eta_diffraction_im", {nhh, nw, np});
+    in.expect_dims("/field/eta_radiation_re", {nw, np, 6});
+    in.expect_dims("/field/eta_radiation_im", {nw, np, 6});
+    in.expect_dims("/field/velocity_diffraction_re", {nhh, nw, np, 3});
+    in.expect_dims("/field/velocity_diffraction_im", {nhh, nw, np, 3});
+    in.expect_dims("/field/velocity_radiation_re", {nw, np, 6, 3});
+    in.expect_dims("/field/velocity_radiation_im", {nw, np, 6, 3});
+    edr = in.read_f64("/field/eta_diffraction_re");
+    edi = in.read_f64("/field/eta_diffraction_im");
+    err = in.read_f64("/field/eta_radiation_re");
+    eri = in.read_f64("/field/eta_radiation_im");
+    vdr = in.read_f64("/field/velocity_diffraction_re");
+    vdi = in.read_f64("/field/velocity_diffraction_im");
+    vrr = in.read_f64("/field/velocity_radiation_re");
+    vri = in.read_f64("/field/velocity_radiation_im");
+  }
+  using cd = std::complex<double>;
+  std::vector<double> dre, dim, dvr, dvi;  // edge disturbance [nb, nw, np] and its velocity [nb, nw, np, 3]
   auto mat = [&](const std::vector<double>& v, size_t w) {
     Mat6 m;
     for (int i = 0; i < 6; ++i)
@@ -82,6 +112,12 @@ RaoResult run_rao(const RaoOptions& o, const gw::Provenance& prov) {
                          fmt::format("headings computed in {} (no {:.6g} deg there)", hf,
                                      gw::units::rad_to_deg(o.heading[b])));
     std::vector<double> oeb(nw);
+    if (field) {
+      dre.resize((b + 1) * nw * np, nan);
+      dim.resize(dre.size(), nan);
+      dvr.resize(dre.size() * 3, nan);
+      dvi.resize(dvr.size(), nan);
+    }
     std::vector<Vec6c> rb(nw);
     for (size_t w = 0; w < nw; ++w) {
       double k = omega[w] * omega[w] / g, we = omega[w] - k * o.speed_ms * std::cos(o.heading[b]);
@@ -107,6 +143,41 @@ RaoResult run_rao(const RaoOptions& o, const gw::Provenance& prov) {
         Vec6c X;
         for (int q = 0; q < 6; ++q) X(q) = {Xr[(hb * nw + w) * 6 + q], Xi[(hb * nw + w) * 6 + q]};
         xi = Z.fullPivLu().solve(X);
+        if (field) {
+          // Local disturbance per unit incident amplitude: the scattered part of the zero-speed
+          // diffraction field at the wave frequency (as the excitation) plus the radiated field
+          // per unit velocity at omega_e (as A, B), times the body velocity i omega_e xi
+          // (about the hydro reference point).
+          const double beta = o.heading[b];
+          for (size_t p = 0; p < np; ++p) {
+            const double* x = &fpts[3 * p];
+            cd inc = std::exp(k * x[2]) * std::exp(cd(0.0, -k * (x[0] * std::cos(beta) + x[1] * std::sin(beta))));
+            size_t qd = (hb * nw + w) * np + p;
+            cd eta = cd(edr[qd], edi[qd]) - inc;
+            Eigen::Vector3cd vel;
+            for (int c = 0; c < 3; ++c) vel(c) = cd(vdr[qd * 3 + c], vdi[qd * 3 + c]);
+            // incident particle velocity at the point (deep water): grad of (i g/omega) e^{kz} e^{-ik.x}
+            const cd phi_i = cd(0.0, g / omega[w]) * inc;
+            vel -= Eigen::Vector3cd(cd(0, -k * std::cos(beta)) * phi_i, cd(0, -k * std::sin(beta)) * phi_i, k * phi_i);
+            for (int q = 0; q < 6; ++q) {
+              const cd u = cd(0.0, we) * xi(q);
+              auto at = [&](const std::vector<double>& re, const std::vector<double>& im, size_t jj, int c) {
+                size_t i0 = (jj * np + p) * 6 + q;
+                if (c >= 0) i0 = i0 * 3 + c;
+                return cd(re[i0], im[i0]);
+              };
+              eta += u * ((1 - t) * at(err, eri, j, -1) + t * at(err, eri, j1, -1));
+              for (int c = 0; c < 3; ++c) vel(c) += u * ((1 - t) * at(vrr, vri, j, c) + t * at(vrr, vri, j1, c));
+            }
+            size_t qo = (b * nw + w) * np + p;
+            dre[qo] = eta.real();
+            dim[qo] = eta.imag();
+            for (int c = 0; c < 3; ++c) {
+              dvr[qo * 3 + c] = vel(c).real();
+              dvi[qo * 3 + c] = vel(c).imag();
+            }
+          }
+        }
         if (o.about_cog) xi.head<3>() += xi.tail<3>().cross((cog - ref).cast<std::complex<double>>());
       } else {
         ++r.n_outside;
@@ -132,6 +203,18 @@ RaoResult run_rao(const RaoOptions& o, const gw::Provenance& prov) {
   Eigen::Vector3d rp = o.about_cog ? cog : ref;
   out.write("/reference_point", std::vector<double>{rp.x(), rp.y(), rp.z()});
   out.write("/roll_damping_added", bv.data(), {nb, nw});
+  if (field) {
+    out.write("/edge/points", epts.data(), {np, 3});
+    out.write("/edge/field_points", fpts.data(), {np, 3});
+    out.write("/edge/disturbance_re", dre.data(), {nb, nw, np});
+    out.write("/edge/disturbance_im", dim.data(), {nb, nw, np});
+    out.write("/edge/velocity_disturbance_re", dvr.data(), {nb, nw, np, 3});
+    out.write("/edge/velocity_disturbance_im", dvi.data(), {nb, nw, np, 3});
+    spdlog::info("rao: local wave disturbance at {} deck-edge points (diffracted + radiated)", np);
+  } else {
+    spdlog::info("rao: no wave field in {}{}: rao.h5 has no deck-edge disturbance", hf,
+                 o.edge_disturbance ? "" : " used (switched off)");
+  }
   out.attr("/", "speed_ms", o.speed_ms);
   out.attr("/", "roll_damping_ratio", o.roll_damping_ratio);
   out.attr("/", "time_convention", std::string("exp(+i omega_e t)"));

@@ -38,6 +38,33 @@ FileSchema hydro_schema() {
       {"/mesh/n_panels", "i32", "[1]", "1", "none", "wetted panels of the whole body"},
       {"/mesh/n_lid_panels", "i32", "[1]", "1", "none", "interior waterplane (lid) panels of the whole body, 0 without lid"},
       {"/mesh/symmetric", "i32", "[1]", "1", "none", "1 if the y = 0 symmetry plane was used (half the unknowns)"},
+      {"/field/points", "f64", "[n_point, 3]", "m", "body",
+       "field points of the wave-field transfer functions: on the calm surface z = 0 (elevation) or below (pressure head)", true},
+      {"/field/deck_edge_points", "f64", "[n_point, 3]", "m", "body",
+       "deck-edge point (ship data) each field point stands for (motion hydro --ship); the field point is just outside "
+       "the waterline at that station (docs/hydro.md)", true},
+      {"/field/eta_diffraction_re", "f64", "[n_heading, n_omega, n_point]", "m/m", "body",
+       "real part of the incident + diffracted wave elevation per metre of incident amplitude (on z = 0; below: "
+       "-p/(rho g), the dynamic pressure head)", true},
+      {"/field/eta_diffraction_im", "f64", "[n_heading, n_omega, n_point]", "m/m", "body", "imaginary part", true},
+      {"/field/velocity_diffraction_re", "f64", "[n_heading, n_omega, n_point, 3]", "(m/s)/m", "body",
+       "real part of the incident + diffracted water-particle velocity (x, y, z) per metre of incident amplitude", true},
+      {"/field/velocity_diffraction_im", "f64", "[n_heading, n_omega, n_point, 3]", "(m/s)/m", "body", "imaginary part", true},
+      {"/field/eta_radiation_re", "f64", "[n_omega, n_point, 6]", "m/(m/s), m/(rad/s)", "body",
+       "real part of the radiated wave elevation per unit body velocity of each DOF (about the reference point)", true},
+      {"/field/eta_radiation_im", "f64", "[n_omega, n_point, 6]", "m/(m/s), m/(rad/s)", "body", "imaginary part", true},
+      {"/field/velocity_radiation_re", "f64", "[n_omega, n_point, 6, 3]", "(m/s)/(m/s), (m/s)/(rad/s)", "body",
+       "real part of the radiated water-particle velocity (x, y, z) per unit body velocity of each DOF", true},
+      {"/field/velocity_radiation_im", "f64", "[n_omega, n_point, 6, 3]", "(m/s)/(m/s), (m/s)/(rad/s)", "body",
+       "imaginary part", true},
+      {"/kochin/theta", "f64", "[n_theta]", "rad", "body", "directions of the Kochin functions, uniform on [0, 2 pi)", true},
+      {"/kochin/radiation_re", "f64", "[n_omega, n_theta, 6]", "m^2/(m/s), m^3/(rad/s)", "body",
+       "real part of the Kochin function H_k(theta) of the radiation potential per unit body velocity: far away "
+       "phi_k ~ -(i K/2) e^{Kz} H0^(2)(K R) H_k(theta)", true},
+      {"/kochin/radiation_im", "f64", "[n_omega, n_theta, 6]", "m^2/(m/s), m^3/(rad/s)", "body", "imaginary part", true},
+      {"/kochin/damping_far_field", "f64", "[n_omega, 6]", "kg/s, kg m^2/s", "body",
+       "B_kk from the far-field energy flux, rho omega K/(4 pi) int |H_k|^2 dtheta: a check on the diagonal of "
+       "/radiation_damping", true},
   };
   s.attributes = {
       {"/", "rho", "f64", "kg/m^3", "water density"},
@@ -54,6 +81,10 @@ FileSchema hydro_schema() {
       "Deep water; constant-strength source panels; irregular frequencies removed by a rigid interior waterplane lid "
       "(see docs/hydro.md).",
       "Index order [.., i, j] of 6 x 6 matrices: row i = force/moment DOF, column j = motion DOF.",
+      "Wave field (/field): elevation eta = -(1/g) dPhi/dt on z = 0, i.e. -(i omega/g) phi for e^{+i omega t}; the "
+      "radiated part is per unit complex velocity i omega xi_k of the reference point, so the total elevation of a "
+      "body moving with amplitudes xi in a wave of amplitude a is a eta_diffraction + sum_k i omega xi_k eta_radiation_k. "
+      "Phases as the excitation (incident crest at the body origin).",
   };
   return s;
 }

@@ -28,7 +28,10 @@ struct BemOptions {
   double lid_size = 2.0;         // lid panel size / median waterline panel length
   double lid_inset = 1.0;        // gap between lid and waterline / lid panel size
   Eigen::Vector3d ref = Eigen::Vector3d::Zero();  // reference point of moments and rotations
-  std::vector<Eigen::Vector3d> field_points;      // where the wave field is wanted (z <= 0 used)
+  // Where the wave field is wanted (motion/src/field.cpp, docs/hydro.md): in the fluid, z <= 0;
+  // on z = 0 the elevation, below it the dynamic pressure head -p/(rho g) = -(i omega/g) phi.
+  std::vector<Eigen::Vector3d> field_points;
+  int kochin_angles = 0;         // Kochin functions at this many headings theta; 0: automatic, < 0: off
   int threads = 0;               // 0: OpenMP default
 };
 
@@ -54,6 +57,11 @@ struct BemResult {
   std::vector<std::vector<std::vector<Eigen::Vector3cd>>> vel_d;         // [h][w][p]
   std::vector<std::vector<Eigen::Matrix<std::complex<double>, 6, 1>>> eta_r;  // [w][p]
   std::vector<std::vector<Eigen::Matrix<std::complex<double>, 3, 6>>> vel_r;  // [w][p]
+  // Kochin functions H_k(theta) of the radiation potentials (per unit body velocity, whole
+  // body) and the damping from the far-field energy flux, B_kk = rho omega K/(4 pi) int |H_k|^2.
+  std::vector<double> kochin_theta;                 // [n_theta], rad, uniform on [0, 2 pi)
+  std::vector<std::vector<Vec6c>> kochin_r;         // [w][theta]
+  std::vector<Eigen::Matrix<double, 6, 1>> B_far;   // [w]
   Hydrostatics hs;
   int n_panels = 0;      // wetted panels of the whole body
   int n_unknowns = 0;    // per symmetry class (half body + half lid when symmetric)

@@ -17,6 +17,9 @@ struct HydroRun {
   BemOptions bem;
   std::filesystem::path out;     // hydro.h5
   std::string wamit_prefix;      // empty: no WAMIT export
+  // Deck-edge point of each bem.field_points entry (motion hydro --ship), stored next to the
+  // field in hydro.h5; empty for bare field points.
+  std::vector<Eigen::Vector3d> deck_edge_points;
 };
 
 // Mass matrix about ref (m, CoG, radii of gyration about the CoG).

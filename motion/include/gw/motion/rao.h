@@ -14,6 +14,7 @@ struct RaoOptions {
   std::vector<double> heading;     // rad; each must be one of hydro.h5's headings
   double roll_damping_ratio = 0.05;
   bool about_cog = true;           // else about the hydro reference point
+  bool edge_disturbance = true;    // combine hydro.h5's wave field into the deck-edge disturbance
 };
 
 // Salvesen-Tuck-Faltinsen forward-speed terms applied to zero-speed A0, B0 at omega_e.
