@@ -21,11 +21,13 @@ std::shared_ptr<LinearCli> add_linear_command(CLI::App& app) {
   c->sub->add_option("--case", c->case_name, "case name, e.g. cg47_ss7_h150_u18")->required();
   c->sub->add_option("--rao", c->rao, "rao.h5 of the case's ship at the case's speed")->required();
   c->sub->add_option("--out", c->out, "motion.h5 to write")->required();
+  c->sub->add_flag("--no-disturbance", c->no_disturbance,
+                   "relative elevation from the incident wave only, even if rao.h5 has the deck-edge disturbance");
   return c;
 }
 
 RaoTable load_rao_table(const std::string& path, double heading_rad) {
-  h5::Reader r(path, "greenwater.rao");
+  h5::Reader r(path, "greenwater.rao", 1);  // version 1: no deck-edge disturbance
   h5::Dims dh, dw, dre;
   auto headings = r.read_f64("/heading", &dh, 1);
   auto omega = r.read_f64("/omega", &dw, 1);
@@ -50,6 +52,26 @@ RaoTable load_rao_table(const std::string& path, double heading_rad) {
     if (p.size() != 3) throw BadFile(path, "/reference_point must have 3 values");
     t.reference_point = Eigen::Vector3d(p[0], p[1], p[2]);
   }
+  if (r.has("/edge/disturbance_re")) {
+    h5::Dims de;
+    auto pts = r.read_f64("/edge/points", &de, 2);
+    if (de[1] != 3) throw BadFile(path, "/edge/points must be [n_point, 3]", "make -f Makefile.pipeline rao");
+    const size_t np = de[0];
+    r.expect_dims("/edge/disturbance_re", {dh[0], nw, np});
+    r.expect_dims("/edge/disturbance_im", {dh[0], nw, np});
+    auto dr = r.read_f64("/edge/disturbance_re"), di = r.read_f64("/edge/disturbance_im");
+    for (size_t p = 0; p < np; ++p) t.edge_points.emplace_back(pts[3 * p], pts[3 * p + 1], pts[3 * p + 2]);
+    t.edge_disturbance.resize(nw * np);
+    for (size_t j = 0; j < nw * np; ++j) t.edge_disturbance[j] = cplx(dr[ib * nw * np + j], di[ib * nw * np + j]);
+    if (r.has("/edge/velocity_disturbance_re")) {
+      r.expect_dims("/edge/velocity_disturbance_re", {dh[0], nw, np, 3});
+      r.expect_dims("/edge/velocity_disturbance_im", {dh[0], nw, np, 3});
+      auto vr = r.read_f64("/edge/velocity_disturbance_re"), vi = r.read_f64("/edge/velocity_disturbance_im");
+      t.edge_velocity_disturbance.resize(nw * np * 3);
+      for (size_t j = 0; j < nw * np * 3; ++j)
+        t.edge_velocity_disturbance[j] = cplx(vr[ib * nw * np * 3 + j], vi[ib * nw * np * 3 + j]);
+    }
+  }
   return t;
 }
 
@@ -63,6 +85,20 @@ int run_linear(const LinearCli& c, const Provenance& prov_in) {
   if (!sc) throw BadInput(c.study, "--case", "'" + c.case_name + "' is not a case of this study");
   Ship ship = load_ship(sc->ship_file);
   RaoTable rao = load_rao_table(c.rao, sc->heading_rad);
+  if (c.no_disturbance) {
+    rao.edge_disturbance.clear();
+    rao.edge_velocity_disturbance.clear();
+  } else if (!rao.edge_disturbance.empty()) {
+    // The disturbance must belong to this ship's deck-edge points, in order.
+    const auto& ep = ship.deck.edge_points;
+    bool same = rao.edge_points.size() == ep.size();
+    for (size_t p = 0; same && p < ep.size(); ++p) same = (rao.edge_points[p] - ep[p].r).norm() < 1e-6;
+    if (!same)
+      throw BadFile(c.rao,
+                    fmt::format("its deck-edge disturbance is for {} points that are not the {} deck-edge points of {}",
+                                rao.edge_points.size(), ep.size(), sc->ship_file.string()),
+                    "make -f Makefile.pipeline rao");
+  }
   sea::Sea sea(sc->sea);
   spdlog::info("case {}: {} in SS{} (Hs {:.2f} m, Tp {:.1f} s), {} kn, heading {} deg, {} components, seed {}",
                sc->name, ship.name, sc->sea_state, sc->hs_m, sc->modal_period_s, sc->speed_kn, sc->heading_deg,
@@ -77,13 +113,18 @@ int run_linear(const LinearCli& c, const Provenance& prov_in) {
   if (rep.variance_above_band > 1e-3)
     spdlog::warn("{:.2f} % of the wave variance lies above the RAO table's frequencies and moves the ship not at all",
                  100 * rep.variance_above_band);
-  if (!rep.disturbance_included)
-    spdlog::info("relative elevation: incident wave only (rao.h5 has no deck-edge disturbance)");
+  if (rep.disturbance_included)
+    spdlog::info("relative elevation: incident wave + local disturbance (diffracted + radiated) from {}{}", c.rao,
+                 rao.edge_velocity_disturbance.empty() ? "" : "; water velocity includes it too");
+  else
+    spdlog::info("relative elevation: incident wave only ({})",
+                 c.no_disturbance ? "--no-disturbance" : "rao.h5 has no deck-edge disturbance");
   Provenance prov = prov_in;
   for (const auto& p : {std::filesystem::path(c.study), study.seastates_file, sc->ship_file,
                         std::filesystem::path(c.rao)})
     prov.add_input(p);
-  prov.resolved_inputs = study.resolved + seas.resolved + ship.resolved;
+  prov.resolved_inputs = study.resolved + seas.resolved + ship.resolved +
+                        fmt::format("edge_disturbance = {}\n", rep.disturbance_included);
   write_motion(c.out, m, prov);
   spdlog::info("wrote {} ({} times x {} deck-edge points)", c.out, m.n_time(), m.n_point());
   return 0;

@@ -22,14 +22,18 @@ std::array<cplx, 6> interpolate_rao(const RaoTable& t, double w) {
 }
 
 namespace {
-cplx interpolate_edge(const RaoTable& t, double w, size_t p, size_t np) {
+// Linear interpolation in omega of table v laid out [n_omega][n][m]; entry (i, c).
+cplx interpolate_edge(const RaoTable& t, const std::vector<cplx>& v, double w, size_t i, size_t n, size_t m = 1,
+                      size_t c = 0) {
   const auto& om = t.omega;
+  if (om.empty() || w < om.front() || w > om.back()) return cplx(std::numeric_limits<double>::quiet_NaN(), 0.0);
   size_t j = static_cast<size_t>(std::upper_bound(om.begin(), om.end(), w) - om.begin());
   if (j == 0) j = 1;
   if (j >= om.size()) j = om.size() - 1;
   const double s = om.size() == 1 ? 0.0 : (w - om[j - 1]) / (om[j] - om[j - 1]);
-  return (1 - s) * t.edge_disturbance[(j - 1) * np + p] + s * t.edge_disturbance[j * np + p];
+  return (1 - s) * v[((j - 1) * n + i) * m + c] + s * v[(j * n + i) * m + c];
 }
+bool is_finite(cplx z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); }
 }  // namespace
 
 MotionRecord linear_motion(const sea::Sea& sea, const RaoTable& t, const std::vector<DeckEdgePoint>& edge,
@@ -44,6 +48,9 @@ MotionRecord linear_motion(const sea::Sea& sea, const RaoTable& t, const std::ve
   const bool dist = !t.edge_disturbance.empty();
   if (dist && t.edge_disturbance.size() != t.omega.size() * np)
     throw InternalError("edge disturbance table has the wrong size");
+  const bool vdist = dist && !t.edge_velocity_disturbance.empty();
+  if (vdist && t.edge_velocity_disturbance.size() != t.omega.size() * np * 3)
+    throw InternalError("edge velocity disturbance table has the wrong size");
 
   // Per component: complex amplitude of every output channel, then one sum over components
   // per time. Channels: 6 motions of the body origin, np edge elevations, np*3 water velocities.
@@ -87,7 +94,11 @@ MotionRecord linear_motion(const sea::Sea& sea, const RaoTable& t, const std::ve
     for (size_t p = 0; p < np; ++p) {
       const Eigen::Vector3d& r = edge[p].r;
       cplx inc = std::exp(cplx(0, -c.k * (r.x() * cb + r.y() * sb)));
-      cplx wave = inc + (dist ? interpolate_edge(t, c.omega, p, np) : cplx(0));
+      // The disturbance is NaN where the RAO is (encounter frequency above hydro.h5's band):
+      // those short components keep their incident wave only, like their motion response.
+      cplx dz = dist ? interpolate_edge(t, t.edge_disturbance, c.omega, p, np) : cplx(0);
+      if (!is_finite(dz) || !finite) dz = 0;
+      cplx wave = inc + dz;
       // Vertical motion of the point, linear: heave + roll*y - pitch*x (pitch positive bow down).
       cplx zp = xo[2] + th[0] * r.y() - th[1] * r.x();
       amp[base + 6 + p] = A * (wave - zp);
@@ -97,6 +108,9 @@ MotionRecord linear_motion(const sea::Sea& sea, const RaoTable& t, const std::ve
       amp[base + 6 + np + 3 * p + 0] = c.omega * cb * eta;
       amp[base + 6 + np + 3 * p + 1] = c.omega * sb * eta;
       amp[base + 6 + np + 3 * p + 2] = cplx(0, c.omega) * eta;
+      if (vdist && finite && is_finite(dz))
+        for (int k = 0; k < 3; ++k)
+          amp[base + 6 + np + 3 * p + k] += A * interpolate_edge(t, t.edge_velocity_disturbance, c.omega, p, np, 3, k);
     }
     we.push_back(c.omega_e);
   }

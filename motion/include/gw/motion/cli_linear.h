@@ -16,6 +16,7 @@ struct LinearCli {
   std::string case_name;
   std::string rao;
   std::string out;
+  bool no_disturbance = false;
 };
 
 std::shared_ptr<LinearCli> add_linear_command(CLI::App& app);

@@ -27,6 +27,10 @@ struct RaoTable {
   // Optional: local wave disturbance (diffracted + radiated, at forward speed) at the deck-edge
   // points, per unit incident amplitude: [n_omega * n_point]; empty = incident wave only.
   std::vector<cplx> edge_disturbance;
+  // With it: its water-particle velocity (body axes) per unit incident amplitude,
+  // [n_omega * n_point * 3] (may be empty), and the deck-edge points it was computed for.
+  std::vector<cplx> edge_velocity_disturbance;
+  std::vector<Eigen::Vector3d> edge_points;
 };
 
 struct LinearOptions {
