@@ -21,6 +21,7 @@ struct HydroArgs {
   std::string mesh, body, ship, out, wamit, cog = "0,0,0", gyration = "0,0,0", ref = "0,0,0", headings = "180";
   double mass = 0, rho = gw::units::rho_sea, omega_min = 0, omega_max = 0, lid_size = 2.0, lid_inset = 1.0;
   double field_offset = 0.5;
+  int kochin_angles = 0;
   bool no_deck_field = false;
   int n_omega = 0, threads = 0, stations = 64, girth = 16;
   bool no_lid = false, no_symmetry = false;
@@ -76,6 +77,8 @@ void add_hydro(gw::StageApp& s, std::function<int()>& action) {
   c->add_flag("--no-symmetry", a->no_symmetry, "do not use the y = 0 symmetry plane");
   c->add_option("--lid-size", a->lid_size, "lid panel size / median waterline panel length");
   c->add_option("--lid-inset", a->lid_inset, "gap between lid and waterline / lid panel size");
+  c->add_option("--kochin-angles", a->kochin_angles,
+                "Kochin functions / far-field damping check at this many directions (0: automatic, -1: off)");
   c->add_option("--threads", a->threads, "OpenMP threads over frequencies (0: default)");
   c->add_flag("--no-deck-field", a->no_deck_field,
               "with --ship: no wave-field transfer functions at the deck-edge points");
@@ -141,6 +144,7 @@ void add_hydro(gw::StageApp& s, std::function<int()>& action) {
       run.bem.lid_size = a->lid_size;
       run.bem.lid_inset = a->lid_inset;
       run.bem.threads = a->threads;
+      run.bem.kochin_angles = a->kochin_angles;
       run.bem.ref = vec3(a->ref, "ref");
       run.mass.mass_kg = a->mass;
       run.mass.cog = vec3(a->cog, "cog");
@@ -149,9 +153,9 @@ void add_hydro(gw::StageApp& s, std::function<int()>& action) {
       run.wamit_prefix = a->wamit;
       prov.resolved_inputs = ship_echo + fmt::format(
           "rho = {}\nmass_kg = {}\ncog_m = [{}]\ngyration_m = [{}]\nomega_min = {}\nomega_max = {}\nn_omega = {}\n"
-          "headings_deg = [{}]\nlid = {}\nsymmetry = {}\nlid_size = {}\nlid_inset = {}\nref_m = [{}]\n",
+          "headings_deg = [{}]\nlid = {}\nsymmetry = {}\nlid_size = {}\nlid_inset = {}\nref_m = [{}]\nkochin_angles = {}\n",
           a->rho, a->mass, a->cog, a->gyration, a->omega_min, a->omega_max, a->n_omega, a->headings, !a->no_lid,
-          !a->no_symmetry, a->lid_size, a->lid_inset, a->ref);
+          !a->no_symmetry, a->lid_size, a->lid_inset, a->ref, a->kochin_angles);
       run_hydro(run, prov);
       return 0;
     };

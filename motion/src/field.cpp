@@ -134,9 +134,13 @@ Evaluator::Evaluator(const Body& body, const BemOptions& opt) {
         jmin = j;
       }
     }
-    if (jmin >= 0 && dmin <= 1e-3 * src_[jmin].diam)
+    if (jmin >= 0 && dmin <= 1e-3 * src_[jmin].diam) {
+      if ((jmin % nh_) >= nb_)
+        throw gw::BadInput("command line", "field_points",
+                           where() + ": a point outside the body (it lies inside the body's waterplane)");
       throw gw::BadInput("command line", "field_points",
                          where() + fmt::format(": a point off the body (it is on a panel, {:.3g} m from it)", dmin));
+    }
     // Solid angle of the body closed by its image in z = 0: 0 outside, 4 pi inside.
     double solid = 0.0;
     Vec3 xi(x.x(), x.y(), -x.z());
@@ -330,7 +334,8 @@ std::vector<Eigen::Vector3d> deck_edge_field_points(const gw::Mesh& wetted, cons
   };
   std::vector<Seg> segs;
   for (const auto& p : panels) {
-    double tol = 1e-6 * p.diam;
+    // corners on z = 0 may sit a little off it after the panel's planarisation (warped quads)
+    double tol = 0.05 * p.diam;
     Eigen::Vector2d nh(p.n.x(), p.n.y());
     if (nh.norm() < 1e-9) continue;
     nh.normalize();
