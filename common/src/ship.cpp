@@ -175,6 +175,7 @@ Ship load_ship(const std::filesystem::path& path) {
     if (side_len > 0) {
       dm.walls.push_back(DeckWall{"house_side_port", {xb, hw}, {xb - side_len, hw}, hh, {0.0, 1.0}});
       dm.walls.push_back(DeckWall{"house_side_stbd", {xb - side_len, -hw}, {xb, -hw}, hh, {0.0, -1.0}});
+      dm.solids.push_back({{xb, -hw}, {xb, hw}, {xb - side_len, hw}, {xb - side_len, -hw}});
     }
 
     // Stations from the aft boundary to the stem head, plus the ends of the forecastle ramp.

@@ -209,6 +209,40 @@ Domain build_deck_domain(const DeckModel& deck, const MotionInput& motion, const
         if (s <= 0 && s > -hn && along < 0.5 * tol) d.fluid[k] = 0, solid_wall[k] = int(w), d.zb[k] = 0;
       }
   }
+  // Structure footprints (the deckhouse behind its front and sides): cells whose centre lies
+  // inside are solid and belong to the nearest wall, so a face against them is that wall.
+  for (size_t q = 0; q < deck.solids.size(); ++q) {
+    const auto& poly = deck.solids[q];
+    if (poly.size() < 3) throw BadInput(file, fmt::format("deck.solids[{}]", q), "a polygon of at least 3 vertices");
+    for (const auto& v : poly)
+      if (!inside(v))
+        throw BadInput(file, fmt::format("deck.solids[{}]", q),
+                       fmt::format("a footprint inside the deck outline; vertex ({:.2f}, {:.2f}) lies outside", v.x(),
+                                   v.y()));
+    for (int j = 0; j < d.ny; ++j)
+      for (int i = 0; i < d.nx; ++i) {
+        const size_t k = size_t(j) * d.nx + i;
+        if (!d.fluid[k]) continue;
+        const Eigen::Vector2d c(d.xc(i), d.yc(j));
+        bool in = false;  // even-odd rule
+        for (size_t a = 0, b = poly.size() - 1; a < poly.size(); b = a++)
+          if ((poly[a].y() > c.y()) != (poly[b].y() > c.y()) &&
+              c.x() < poly[b].x() + (c.y() - poly[b].y()) * (poly[a].x() - poly[b].x()) / (poly[a].y() - poly[b].y()))
+            in = !in;
+        if (!in) continue;
+        int best = -1;
+        double bd = 1e300;
+        for (size_t w = 0; w < deck.walls.size(); ++w) {
+          const DeckWall& W = deck.walls[w];
+          const Eigen::Vector2d ab = W.b - W.a;
+          const double t = std::clamp(ab.squaredNorm() > 0 ? (c - W.a).dot(ab) / ab.squaredNorm() : 0.0, 0.0, 1.0);
+          const double dist = (W.a + t * ab - c).norm();
+          if (dist < bd) bd = dist, best = int(w);
+        }
+        if (best < 0) throw BadInput(file, fmt::format("deck.solids[{}]", q), "walls around the footprint");
+        d.fluid[k] = 0, solid_wall[k] = best, d.zb[k] = 0;
+      }
+  }
   // Boundary faces.
   std::map<std::string, int> group_index{{"deck", 0}};
   auto group_of = [&](const std::string& g) {

@@ -53,6 +53,9 @@ struct DeckModel {
   double camber_m = 0;               // round-up of the beam at the centreline
   double x_aft_m = 0;                // aft end of the deck-flow domain (bulkhead line or open)
   std::vector<DeckWall> walls;       // bulwarks, bulkhead(s), house sides
+  // Deck-plan footprints of structure standing on the deck inside the domain (the deckhouse
+  // between its front and sides): closed polygons, no water there.
+  std::vector<std::vector<Eigen::Vector2d>> solids;
   std::vector<DeckEdgePoint> edge_points;
   double half_breadth_at(double xq) const;
   double z_side_at(double xq) const;
