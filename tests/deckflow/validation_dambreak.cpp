@@ -102,9 +102,9 @@ TEST(DamBreak, RitterDryBed) {
   EXPECT_GE(b.l1 / c.l1, 2.0) << b.l1 << " " << c.l1;
   // Front where h = eps h0, eps = 0.002: exact x_eps = (2 c0 - 3 sqrt(g eps h0)) t = 18.48 m
   // (benchmarks.md). Target 2 cells; this scheme lags by about 6 cells at every resolution
-  // (the front position converges first order, with the constant of a MUSCL-MC scheme; a
-  // first-order Godunov scheme lags 7 cells at 200 cells). Asserted: within 7 cells and
-  // converging in metres.
+  // (the front position converges first order, with the constant of a MUSCL-MC scheme; an
+  // independent numpy implementation, scripts/ritter_reference.py, lags 6.3 cells at 200
+  // and 400 cells too: docs/deckflow.md). Asserted: within 7 cells and converging in metres.
   const double xe = (2 * std::sqrt(g * 10.0) - 3 * std::sqrt(g * 0.002 * 10.0)) * 1.0;
   EXPECT_NEAR(b.front, xe, 7 * b.dx) << "front " << b.front;
   EXPECT_NEAR(c.front, xe, 7 * c.dx) << "front " << c.front;
