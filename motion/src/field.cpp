@@ -280,18 +280,28 @@ void Evaluator::evaluate(double omega, const std::vector<ClassSolution>& sol, in
   if (n_theta_ <= 0) return;
   // H(theta) = int_S (phi d psi/dn - V psi) dS [+ 4 pi int_lid mu psi], psi = e^{K zeta + i K (xi cos + eta sin)};
   // far away phi ~ -(i K/2) e^{Kz} H0^(2)(K R) H(theta) (docs/hydro.md).
-  std::vector<std::vector<QuadPoint>> rules(ns);
-  for (int j = 0; j < ns; ++j)
-    rules[j] = K * src_[j].diam > 0.3 ? rule_fan(src_[j]) : std::vector<QuadPoint>{QuadPoint{src_[j].c, src_[j].area}};
+  // Rule points per source with e^{K zeta} folded into the weight (independent of theta).
+  struct KPoint {
+    double x, y, w;
+  };
+  std::vector<std::vector<KPoint>> rules(ns);
+  for (int j = 0; j < ns; ++j) {
+    auto rule = K * src_[j].diam > 0.3 ? rule_fan(src_[j]) : std::vector<QuadPoint>{QuadPoint{src_[j].c, src_[j].area}};
+    for (const auto& q : rule) rules[j].push_back({q.p.x(), q.p.y(), q.w * std::exp(K * q.p.z())});
+  }
   res.kochin_r[iw].assign(n_theta_, Vec6c::Zero());
   Eigen::Matrix<double, 6, 1> bsum = Eigen::Matrix<double, 6, 1>::Zero();
   std::vector<cd> Ps(ns), Pn(ns);
   for (int t = 0; t < n_theta_; ++t) {
     const double th = 2.0 * pi * t / n_theta_, ct = std::cos(th), st = std::sin(th);
     for (int j = 0; j < ns; ++j) {
-      cd s(0.0);
-      for (const auto& q : rules[j])
-        s += q.w * std::exp(cd(K * q.p.z(), K * (q.p.x() * ct + q.p.y() * st)));
+      double sr = 0.0, si = 0.0;
+      for (const auto& q : rules[j]) {
+        double ph = K * (q.x * ct + q.y * st);
+        sr += q.w * std::cos(ph);
+        si += q.w * std::sin(ph);
+      }
+      const cd s(sr, si);
       Ps[j] = s;
       const Vec3& n = src_[j].n;
       Pn[j] = K * cd(n.z(), n.x() * ct + n.y() * st) * s;
