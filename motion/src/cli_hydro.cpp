@@ -22,6 +22,7 @@ struct HydroArgs {
   double mass = 0, rho = gw::units::rho_sea, omega_min = 0, omega_max = 0, lid_size = 2.0, lid_inset = 1.0;
   double field_offset = 0.5;
   int kochin_angles = 0;
+  std::string field_points;
   bool no_deck_field = false;
   int n_omega = 0, threads = 0, stations = 64, girth = 16;
   bool no_lid = false, no_symmetry = false;
@@ -77,6 +78,8 @@ void add_hydro(gw::StageApp& s, std::function<int()>& action) {
   c->add_flag("--no-symmetry", a->no_symmetry, "do not use the y = 0 symmetry plane");
   c->add_option("--lid-size", a->lid_size, "lid panel size / median waterline panel length");
   c->add_option("--lid-inset", a->lid_inset, "gap between lid and waterline / lid panel size");
+  c->add_option("--field-points", a->field_points,
+                "wave-field points X,Y,Z;X,Y,Z;... in m (z <= 0, outside the body), instead of the deck-edge points");
   c->add_option("--kochin-angles", a->kochin_angles,
                 "Kochin functions / far-field damping check at this many directions (0: automatic, -1: off)");
   c->add_option("--threads", a->threads, "OpenMP threads over frequencies (0: default)");
@@ -145,6 +148,17 @@ void add_hydro(gw::StageApp& s, std::function<int()>& action) {
       run.bem.lid_inset = a->lid_inset;
       run.bem.threads = a->threads;
       run.bem.kochin_angles = a->kochin_angles;
+      if (!a->field_points.empty()) {
+        run.bem.field_points.clear();
+        run.deck_edge_points.clear();
+        std::string rest = a->field_points;
+        for (size_t at = 0; at != std::string::npos;) {
+          size_t semi = rest.find(';', at);
+          std::string item = rest.substr(at, semi == std::string::npos ? std::string::npos : semi - at);
+          run.bem.field_points.push_back(vec3(item, "field-points"));
+          at = semi == std::string::npos ? semi : semi + 1;
+        }
+      }
       run.bem.ref = vec3(a->ref, "ref");
       run.mass.mass_kg = a->mass;
       run.mass.cog = vec3(a->cog, "cog");
@@ -153,9 +167,9 @@ void add_hydro(gw::StageApp& s, std::function<int()>& action) {
       run.wamit_prefix = a->wamit;
       prov.resolved_inputs = ship_echo + fmt::format(
           "rho = {}\nmass_kg = {}\ncog_m = [{}]\ngyration_m = [{}]\nomega_min = {}\nomega_max = {}\nn_omega = {}\n"
-          "headings_deg = [{}]\nlid = {}\nsymmetry = {}\nlid_size = {}\nlid_inset = {}\nref_m = [{}]\nkochin_angles = {}\n",
+          "headings_deg = [{}]\nlid = {}\nsymmetry = {}\nlid_size = {}\nlid_inset = {}\nref_m = [{}]\nkochin_angles = {}\nfield_points = \"{}\"\n",
           a->rho, a->mass, a->cog, a->gyration, a->omega_min, a->omega_max, a->n_omega, a->headings, !a->no_lid,
-          !a->no_symmetry, a->lid_size, a->lid_inset, a->ref, a->kochin_angles);
+          !a->no_symmetry, a->lid_size, a->lid_inset, a->ref, a->kochin_angles, a->field_points);
       run_hydro(run, prov);
       return 0;
     };

@@ -3,7 +3,10 @@
 // for bit, old (version-1) rao.h5 files stay readable, and the long-wave limit holds.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -142,6 +145,68 @@ TEST(EdgeDisturbance, RaoAndLinearCarryItIntoMotionFile) {
     EXPECT_THROW(run_linear(c, prov), gw::BadFile);
     EXPECT_FALSE(fs::exists(c.out));
   }
+}
+
+TEST(EdgeDisturbance, VersionOneRaoFileStillRead) {
+  // A rao.h5 of schema version 1 (before the disturbance) is read: incident wave only.
+  const fs::path d = tmpdir();
+  auto prov = gw::Provenance::make("motion", "edge disturbance (test)");
+  HydroRun run;
+  run.mesh = bodies::hemisphere(1.0, 6, 8, true);
+  run.bem.omega = {0.5, 1.0, 1.5};
+  run.bem.heading = {gw::units::pi};
+  run.bem.field_points = {{2.0, 0.0, 0.0}};
+  run.out = d / "hemi.h5";
+  run_hydro(run, prov);
+  RaoOptions o;
+  o.hydro = run.out;
+  o.out = d / "rao_v1.h5";
+  o.heading = {gw::units::pi};
+  o.edge_disturbance = false;
+  run_rao(o, prov);
+  {
+    gw::h5::Handle f(H5Fopen(o.out.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
+    ASSERT_TRUE(f);
+    gw::h5::Handle a(H5Aopen(f.get(), "schema_version", H5P_DEFAULT), H5Aclose);
+    ASSERT_TRUE(a);
+    int64_t v1 = 1;
+    ASSERT_GE(H5Awrite(a.get(), H5T_NATIVE_INT64, &v1), 0);
+  }
+  EXPECT_EQ(gw::h5::Reader(o.out, "greenwater.rao", 1).version(), 1);
+  RaoTable t = load_rao_table(o.out.string(), gw::units::pi);
+  EXPECT_TRUE(t.edge_disturbance.empty());
+  EXPECT_EQ(t.omega.size(), 3u);
+  // With the disturbance the same hemisphere gives one point's table per frequency.
+  o.edge_disturbance = true;
+  o.out = d / "rao_v2.h5";
+  run_rao(o, prov);
+  RaoTable t2 = load_rao_table(o.out.string(), gw::units::pi);
+  EXPECT_EQ(t2.edge_disturbance.size(), 3u);
+  EXPECT_EQ(t2.edge_velocity_disturbance.size(), 9u);
+}
+
+TEST(EdgeDisturbance, CommandLineBadFieldInput) {
+  // motion hydro: a field point inside the waterplane, a bad offset: bad_input (3), no output.
+  const fs::path d = tmpdir(), out = d / "cli_bad.h5";
+  const std::string exe = std::string(GW_BINARY_DIR) + "/bin/motion";
+  auto run = [](const std::string& cmd) {
+    int st = std::system((cmd + " >/dev/null 2>&1").c_str());
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  };
+  fs::remove(out);
+  const std::string base = exe + " hydro --body hemisphere:1:6:8 --omega-min 1 --omega-max 1 --n-omega 1 --out " +
+                           out.string();
+  EXPECT_EQ(run(base + " --field-points '0.2,0.1,0'"), 3);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(run(base + " --field-points '2,0,0;1,2'"), 3);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(run(exe + " hydro --ship " + (data / "ships" / "cg47.toml").string() + " --field-offset 0 --out " +
+                out.string()),
+            3);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(run(base + " --field-points '2,0,0;0,-3,-0.5'"), 0);
+  gw::h5::Reader r(out, "greenwater.hydro");
+  r.expect_dims("/field/eta_diffraction_re", {1, 1, 2});
 }
 
 TEST(EdgeDisturbance, FieldPointsOutsideTheWaterline) {
