@@ -185,6 +185,39 @@ TEST(EdgeDisturbance, VersionOneRaoFileStillRead) {
   EXPECT_EQ(t2.edge_velocity_disturbance.size(), 9u);
 }
 
+TEST(EdgeDisturbance, SameDisturbanceAboutAnyReferencePoint) {
+  // At zero speed the physical field of the moving body does not depend on the point about
+  // which the motions are described: sum_k i omega xi_k eta_R,k is invariant when xi and the
+  // unit-velocity fields are both taken about another point (checks the rotational DOFs).
+  const fs::path d = tmpdir();
+  auto prov = gw::Provenance::make("motion", "edge disturbance (test)");
+  std::vector<std::vector<double>> dist;
+  for (const Eigen::Vector3d& ref : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.3, 0.0, -0.2)}) {
+    HydroRun run;
+    run.mesh = bodies::hemisphere(1.0, 8, 12, true);
+    run.bem.rho = 1000;
+    run.bem.omega = {1.0, 2.0, 3.0};
+    run.bem.heading = {0.75 * gw::units::pi};
+    run.bem.ref = ref;
+    run.bem.field_points = {{1.4, 0.5, 0.0}, {-0.3, -1.5, 0.0}};
+    run.mass.cog = Eigen::Vector3d(0.1, 0.0, -0.3);
+    run.mass.gyration = Eigen::Vector3d(0.5, 0.5, 0.5);
+    run.out = d / "ref.h5";
+    run_hydro(run, prov);
+    RaoOptions o;
+    o.hydro = run.out;
+    o.out = d / "ref_rao.h5";
+    o.heading = run.bem.heading;
+    o.roll_damping_ratio = 0.0;  // the added roll damping is defined about the reference point
+    run_rao(o, prov);
+    gw::h5::Reader r(o.out, "greenwater.rao");
+    auto re = r.read_f64("/edge/disturbance_re"), im = r.read_f64("/edge/disturbance_im");
+    re.insert(re.end(), im.begin(), im.end());
+    dist.push_back(re);
+  }
+  for (size_t i = 0; i < dist[0].size(); ++i) EXPECT_NEAR(dist[0][i], dist[1][i], 1e-7) << i;
+}
+
 TEST(EdgeDisturbance, CommandLineBadFieldInput) {
   // motion hydro: a field point inside the waterplane, a bad offset: bad_input (3), no output.
   const fs::path d = tmpdir(), out = d / "cli_bad.h5";
