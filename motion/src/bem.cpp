@@ -274,6 +274,10 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
   for (int iw = 0; iw < nw; ++iw) {
     if (failed) continue;
     const double omega = opt.omega[iw], K = omega * omega / g;
+    // Lid rows U + c mu = 0 with c = 16 pi^2 / K turn the interior lid condition into
+    // dU/dz = 0 (second-kind equation on the lid; docs/hydro.md): the lid layer then
+    // answers discretisation residuals locally instead of through a first-kind inverse.
+    const double lid_c = 16.0 * pi * pi / K;
     const int nm = static_cast<int>(modes.size());
     // Per-thread buffers reused across frequencies: fresh 8 MB matrices per frequency cost
     // as much kernel time (page faults) as a third of the assembly.
@@ -330,7 +334,7 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
               M[m](i, j) = body_row ? (i == j ? 2.0 * pi : 0.0) - vd : vd;
               S[m](i, j) = vs;
             } else {
-              M[m](i, j) = (body_row ? -4.0 * pi : 4.0 * pi) * vs;
+              M[m](i, j) = (body_row ? -4.0 * pi : 4.0 * pi) * vs + (i == j ? lid_c : 0.0);
             }
           } else if (body_row) {
             M[m](i, j) = vd - (i == j ? 2.0 * pi : 0.0);
