@@ -8,15 +8,24 @@
 // 3. CG47 mesh convergence: three meshes, head seas, A33, B33, A55, B55, |X3|, |X5| at the
 //    heave and pitch natural frequencies (one frequency when they nearly coincide) and at
 //    1.4 and 1.8 rad/s, with the relative change between successive meshes.
-// `bench_hydro --quick` skips the 1-thread CG47 run.
+// 4. With GW_HAMS=/path/to/hams (HAMS, github.com/YingyiLiu/HAMS, built separately), the same
+//    hemisphere mesh is run through HAMS (y-symmetry, no lid, the same 30 wave numbers) at 1
+//    and 2 threads in this process, and the wall-time ratios and HAMS's Hulme errors printed.
+// `bench_hydro --quick` skips the 1-thread CG47 run, `--hemisphere` runs sections 1 and 4 only.
 #include <omp.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <numbers>
+#include <sstream>
+#include <string>
 
 #include "gw/hull.h"
 #include "gw/motion/bem.h"
@@ -63,10 +72,116 @@ double natural(const BemResult& r, double Mjj, double Cjj, int j) {
   return std::nan("");
 }
 
+
+// ---- HAMS side by side: input files in HAMS's documented text formats ----
+void write_hams_case(const std::filesystem::path& dir, const gw::Mesh& mesh, int threads) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir / "Input");
+  for (const char* sub : {"Output/Hams_format", "Output/Hydrostar_format", "Output/Wamit_format"})
+    fs::create_directories(dir / sub);
+  {
+    std::ofstream c(dir / "Input/ControlFile.in");
+    c << "   --------------HAMS Control file---------------\n   \n"
+         "   Waterdepth  -1.D0                                    (a negative value denotes the infinite depth)\n\n"
+         "   #Start Definition of Wave Frequencies\n"
+         "    0_inf_frequency_limits      0                             # 0: not to include; 1: to include\n"
+         "    Input_frequency_type        1\n"
+         "    Output_frequency_type       4\n"
+         "    Number_of_frequencies      -30\n"
+         "    Minimum_frequency_Wmin    0.1D0\n"
+         "    Frequency_step            0.1D0\n"
+         "   #End Definition of Wave Frequencies\n\n"
+         "   #Start Definition of Wave Headings\n"
+         "    Number_of_headings         -1\n"
+         "    Minimum_heading           0.D0\n"
+         "    Heading_step             10.D0\n"
+         "   #End Definition of Wave Headings\n\n"
+         "    Reference_body_center       0.000       0.000       0.000\n"
+         "    Reference_body_length   1.D0\n"
+         "    Wave_diffrac_solution    2\n"
+         "    If_remove_irr_freq       0\n"
+         "    Number of threads        " << threads << "\n\n"
+         "   #Start Definition of Pressure and/or Elevation (PE)\n"
+         "    Number_of_field_points     0                           # number of field points where to calculate PE\n"
+         "   #End Definition of Pressure and/or Elevation\n   \n"
+         "   ----------End HAMS Control file---------------\n";
+  }
+  {
+    // floating hemisphere of radius 1 in HAMS's sea water (rho 1025): m = rho 2/3 pi, C33 = rho g pi
+    const double m = 1025.0 * 2.0 / 3.0 * std::numbers::pi, c33 = 1025.0 * 9.80665 * std::numbers::pi;
+    std::ofstream h(dir / "Input/Hydrostatic.in");
+    auto mat = [&](const char* title, const Mat6& M) {
+      h << " " << title << "\n";
+      for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) h << "  " << std::scientific << M(i, j);
+        h << "\n";
+      }
+    };
+    h << " Center of Gravity:\n  0.0 0.0 0.0\n";
+    Mat6 Mm = Mat6::Zero(), C = Mat6::Zero();
+    for (int i = 0; i < 3; ++i) Mm(i, i) = m;
+    for (int i = 3; i < 6; ++i) Mm(i, i) = 0.4 * m;
+    C(2, 2) = c33;
+    mat("Body Mass Matrix:", Mm);
+    mat("External Linear Damping Matrix:", Mat6::Zero());
+    mat("External Quadratic Damping Matrix:", Mat6::Zero());
+    mat("Hydrostatic Restoring Matrix:", C);
+    mat("External Restoring Matrix:", Mat6::Zero());
+  }
+  {
+    std::ofstream p(dir / "Input/HullMesh.pnl");
+    p << "    --------------Hull Mesh File---------------\n \n"
+         "    # Number of Panels, Nodes, X-Symmetry and Y-Symmetry\n";
+    std::vector<std::vector<int>> faces;
+    for (const auto& f : mesh.faces) {
+      std::vector<int> v;
+      for (int k : f)
+        if (v.empty() || (mesh.vertices[k] - mesh.vertices[v.back()]).norm() > 1e-9) v.push_back(k);
+      while (v.size() > 1 && (mesh.vertices[v.front()] - mesh.vertices[v.back()]).norm() <= 1e-9) v.pop_back();
+      faces.push_back(v);
+    }
+    char line[160];
+    std::snprintf(line, sizeof line, "%12zu%12zu%12d%12d\n \n", faces.size(), mesh.vertices.size(), 0,
+                  mesh.half_y ? 1 : 0);
+    p << line << "    #Start Definition of Node Coordinates     ! node_number   x   y   z\n";
+    for (size_t k = 0; k < mesh.vertices.size(); ++k) {
+      const auto& v = mesh.vertices[k];
+      std::snprintf(line, sizeof line, "%6zu%18.9f%18.9f%18.9f\n", k + 1, v.x(), v.y(), v.z());
+      p << line;
+    }
+    p << "   #End Definition of Node Coordinates\n \n"
+         "   #Start Definition of Node Relations   ! panel_number number_of_vertices   Vertex1_ID   Vertex2_ID   "
+         "Vertex3_ID   (Vertex4_ID)\n";
+    for (size_t f = 0; f < faces.size(); ++f) {
+      p << "  " << f + 1 << "  " << faces[f].size();
+      for (int k : faces[f]) p << "  " << k + 1;
+      p << "\n";
+    }
+    p << "   #End Definition of Node Relations\n \n    --------------End Hull Mesh File---------------\n";
+  }
+}
+
+// HAMS's OAMASS3/ODAMPING3 rows: wave number, omega, then A3j (B3j), j = 1..6.
+std::map<int, std::pair<double, double>> read_hams_heave(const std::filesystem::path& dir) {
+  std::map<int, std::pair<double, double>> out;  // key: round(10 k) -> (A33, B33 / omega)
+  std::ifstream a(dir / "Output/Hams_format/OAMASS3.txt"), b(dir / "Output/Hams_format/ODAMPING3.txt");
+  std::string la, lb;
+  while (std::getline(a, la) && std::getline(b, lb)) {
+    std::istringstream sa(la), sb(lb);
+    double k, w, k2, w2, va[6], vb[6];
+    if (!(sa >> k >> w) || !(sb >> k2 >> w2)) continue;
+    for (int j = 0; j < 6; ++j) sa >> va[j], sb >> vb[j];
+    if (sa.fail() || sb.fail()) continue;
+    out[static_cast<int>(std::lround(10 * k))] = {va[2], vb[2] / w};
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  const bool hemi_only = argc > 1 && std::strcmp(argv[1], "--hemisphere") == 0;
   const double a = 1.0, g = 9.81, rho = 1000.0;
   auto t0 = std::chrono::steady_clock::now();
   green::init();
@@ -84,10 +199,40 @@ int main(int argc, char** argv) {
     double ka = 0.1 + (3.0 - 0.1) * i / 29.0;
     o.omega.push_back(std::sqrt(ka * g / a));
   }
+  std::map<int, double> ours_wall;
   for (int threads : {1, nmax}) {
     if (threads == 1 && nmax == 1) continue;
     o.threads = threads;
-    print_timing("hemisphere", threads, timed_solve(mesh, o), o);
+    Timed t = timed_solve(mesh, o);
+    ours_wall[threads] = t.wall;
+    print_timing("hemisphere", threads, t, o);
+  }
+  if (const char* hams = std::getenv("GW_HAMS")) {
+    // Same mesh, same 30 wave numbers (ka 0.1, 0.2, ..., 3.0), one heading, HAMS without its lid.
+    const auto dir = std::filesystem::temp_directory_path() / "bench_hydro_hams";
+    for (const auto& [threads, wall] : ours_wall) {
+      write_hams_case(dir, mesh, threads);
+      std::string cmd = "cd '" + dir.string() + "' && '" + hams + "' > hams.log 2>&1";
+      auto th = std::chrono::steady_clock::now();
+      int rc = std::system(cmd.c_str());
+      double hw = std::chrono::duration<double>(std::chrono::steady_clock::now() - th).count();
+      if (rc != 0) {
+        std::printf("HAMS failed (exit %d), see %s/hams.log\n", rc, dir.string().c_str());
+        break;
+      }
+      std::printf("HAMS (no lid), threads %d: wall %.2f s; ours (lid on) %.2f s: HAMS / ours = %.2f\n", threads, hw, wall,
+                  hw / wall);
+    }
+    auto h = read_hams_heave(dir);
+    const double m0h = 1025.0 * 2.0 / 3.0 * std::numbers::pi;
+    const std::pair<int, std::pair<double, double>> hul[] = {{1, {0.8627, 0.1816}}, {5, {0.5861, 0.3391}},
+                                                              {10, {0.4284, 0.2484}}, {16, {0.3871, 0.1469}},
+                                                              {20, {0.3884, 0.1031}}, {25, {0.3988, 0.0674}},
+                                                              {30, {0.4111, 0.0452}}};
+    for (const auto& [k10, ml] : hul)
+      if (h.count(k10))
+        std::printf("  HAMS ka %.1f: mu %+.2f %%, lambda %+.2f %% vs Hulme\n", k10 / 10.0,
+                    100 * (h[k10].first / m0h / ml.first - 1), 100 * (h[k10].second / m0h / ml.second - 1));
   }
   // Accuracy on the same mesh at Hulme's frequencies (benchmarks.md).
   const double ka[] = {0.1, 0.5, 1.0, 1.6, 2.0, 2.5, 3.0}, mu[] = {0.8627, 0.5861, 0.4284, 0.3871, 0.3884, 0.3988, 0.4111},
@@ -102,6 +247,8 @@ int main(int argc, char** argv) {
       std::printf("  ka %.1f: mu %+.2f %%, lambda %+.2f %% vs Hulme\n", ka[i], 100 * (r.A[i](2, 2) / m0 / mu[i] - 1),
                   100 * (r.B[i](2, 2) / (m0 * o.omega[i]) / la[i] - 1));
   }
+
+  if (hemi_only) return 0;
 
   // ---- 2. CG47, >= 2000 panels, 60 frequencies x 7 headings ----
   const gw::Ship ship = gw::load_ship(std::string(GW_SOURCE_DIR) + "/data/ships/cg47.toml");
