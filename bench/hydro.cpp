@@ -240,13 +240,18 @@ int main(int argc, char** argv) {
   o.omega.clear();
   for (double k : ka) o.omega.push_back(std::sqrt(k * g / a));
   o.threads = 0;
-  {
+  // Default collocation, then waterline panels collocated 0.3 of the way to the waterline
+  // (BemOptions::waterline_collocation, off by default: docs/hydro.md).
+  for (double wc : {0.0, 0.3}) {
+    o.waterline_collocation = wc;
     BemResult r = solve_bem(mesh, o);
     double m0 = rho * 2.0 / 3.0 * std::numbers::pi;
+    std::printf("  waterline_collocation %.1f:\n", wc);
     for (size_t i = 0; i < o.omega.size(); ++i)
       std::printf("  ka %.1f: mu %+.2f %%, lambda %+.2f %% vs Hulme\n", ka[i], 100 * (r.A[i](2, 2) / m0 / mu[i] - 1),
                   100 * (r.B[i](2, 2) / (m0 * o.omega[i]) / la[i] - 1));
   }
+  o.waterline_collocation = 0.0;
 
   if (hemi_only) return 0;
 

@@ -136,6 +136,8 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
     if (!(w > 0.0) || !std::isfinite(w))
       throw gw::BadInput("command line", "omega", fmt::format("frequencies > 0 rad/s (got {})", w));
   if (opt.omega.empty()) throw gw::BadInput("command line", "omega", "at least one frequency");
+  if (!(opt.waterline_collocation >= 0.0 && opt.waterline_collocation <= 0.9))
+    throw gw::BadInput("command line", "waterline_collocation", "a fraction in [0, 0.9]");
   if (!(opt.rho > 0.0)) throw gw::BadInput("command line", "rho", "a density > 0 kg/m^3");
 
   Body body = prepare_body(mesh, opt.use_symmetry);
@@ -157,6 +159,23 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
     s.self = rule_self(s.p);
   }
 
+  // Collocation points: centroids, or for panels with an edge on z = 0 moved the fraction
+  // opt.waterline_collocation of the way to that edge's midpoint (docs/hydro.md: measured, off
+  // by default). The point stays inside the flat panel, so the 2 pi jump is unchanged.
+  std::vector<Vec3> colloc(Nh);
+  for (int i = 0; i < Nh; ++i) {
+    const Panel& p = srcs[i].p;
+    colloc[i] = p.c;
+    if (i >= Nb || opt.waterline_collocation == 0.0) continue;
+    const double tol = 0.02 * p.diam;  // corners of warped quads moved by the planarisation
+    for (int k = 0; k < p.nv; ++k) {
+      const Vec3 &a = p.v[k], &b = p.v[(k + 1) % p.nv];
+      if (std::abs(a.z()) < tol && std::abs(b.z()) < tol && (a - b).norm() > tol) {
+        colloc[i] = p.c + opt.waterline_collocation * (0.5 * (a + b) - p.c);
+        break;
+      }
+    }
+  }
   // Frequency-independent Rankine parts for field points = centroids of the half set.
   // P: int 1/r, Pi: int 1/r' (image in z = 0), DP, DPi: their normal derivatives at the
   // field point (body rows only). kind: 0 far (centroid rule for the wave part), 1 near
@@ -167,7 +186,7 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
 #pragma omp parallel for schedule(dynamic, 8)
   for (int i = 0; i < Nh; ++i) {
     const Panel& fi = srcs[i].p;
-    Vec3 x = fi.c, xi(x.x(), x.y(), -x.z());
+    Vec3 x = colloc[i], xi(x.x(), x.y(), -x.z());
     bool body_row = i < Nb;
     for (int j = 0; j < Ns; ++j) {
       const Panel& pj = srcs[j].p;
@@ -297,7 +316,7 @@ BemResult solve_bem(const gw::Mesh& mesh, const BemOptions& opt) {
         S[m].resize(Nb, Nh);
     }
     for (int i = 0; i < Nh; ++i) {
-      const Vec3 x = srcs[i].p.c;
+      const Vec3 x = colloc[i];
       const Vec3 n = srcs[i].p.n;
       const bool body_row = i < Nb;
       for (int j = 0; j < Nh; ++j) {

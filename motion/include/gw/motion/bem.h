@@ -27,6 +27,10 @@ struct BemOptions {
   bool potential = true;
   double lid_size = 2.0;         // lid panel size / median waterline panel length
   double lid_inset = 1.0;        // gap between lid and waterline / lid panel size
+  // Collocation of panels with an edge on the waterline: fraction of the way from the centroid
+  // to that edge's midpoint, in [0, 0.9]. 0 (default): centroid. See docs/hydro.md (measured on
+  // the hemisphere; a numerical choice fitted to one reference, not the default).
+  double waterline_collocation = 0.0;
   Eigen::Vector3d ref = Eigen::Vector3d::Zero();  // reference point of moments and rotations
   // Where the wave field is wanted (motion/src/field.cpp, docs/hydro.md): in the fluid, z <= 0;
   // on z = 0 the elevation, below it the dynamic pressure head -p/(rho g) = -(i omega/g) phi.
