@@ -252,6 +252,19 @@ int main(int argc, char** argv) {
                   100 * (r.B[i](2, 2) / (m0 * o.omega[i]) / la[i] - 1));
   }
   o.waterline_collocation = 0.0;
+  {
+    // Same 648 half-body panels with the rows cosine-graded towards the waterline.
+    gw::Mesh graded = bodies::hemisphere(a, 18, 36, true, true);
+    o.threads = nmax;
+    Timed t = timed_solve(graded, o);
+    double m0 = rho * 2.0 / 3.0 * std::numbers::pi;
+    std::printf("  648 half panels graded towards the waterline (%d lid panels): %zu frequencies in %.2f s on %d threads\n",
+                t.r.n_lid, o.omega.size(), t.wall, nmax);
+    const BemResult& r = t.r;
+    for (size_t i = 0; i < o.omega.size(); ++i)
+      std::printf("  ka %.1f: mu %+.2f %%, lambda %+.2f %% vs Hulme\n", ka[i], 100 * (r.A[i](2, 2) / m0 / mu[i] - 1),
+                  100 * (r.B[i](2, 2) / (m0 * o.omega[i]) / la[i] - 1));
+  }
 
   if (hemi_only) return 0;
 

@@ -15,7 +15,9 @@ gw::Mesh hemisphere(double a, int n_theta, int n_phi, bool half, bool graded) {
   // theta: polar angle from the waterline (0) down to the bottom pole (pi/2)
   auto theta = [&](int i) {
     double t = static_cast<double>(i) / n_theta;
-    if (graded) t = std::sin(0.5 * pi * t);  // finer near the waterline
+    // Cosine grading: rows shrink towards the waterline, where the potential varies fastest
+    // (the free-surface Green function and the waterline-edge field): docs/hydro.md.
+    if (graded) t = 1.0 - std::cos(0.5 * pi * t);
     return 0.5 * pi * t;
   };
   auto vid = [&](int i, int j) { return i * (nphi + 1) + j; };

@@ -47,3 +47,26 @@ TEST(Hemisphere, HeaveAgainstHulme1982) {
   // Infinite-frequency limit mu -> 0.5 (Hulme 1982).
   EXPECT_NEAR(r.A_inf(2, 2) / m0, 0.5, 0.005);
 }
+
+// The benchmark's panel budget: 648 panels on the half body (18 rows x 36), rows cosine-graded
+// towards the waterline. Issue 3 quotes 0.3 % on 648 half-body panels for the best open code
+// measured; asserted here: within 0.5 % for ka 0.1-3 (measured worst 0.33 %, lambda at ka 3),
+// and within 3 % at ka 5.
+TEST(Hemisphere, HeaveAgainstHulme1982On648GradedPanels) {
+  const double a = 1.0, g = 9.81, rho = 1000.0;
+  gw::Mesh mesh = bodies::hemisphere(a, 18, 36, true, true);
+  BemOptions o;
+  o.rho = rho;
+  o.g = g;
+  for (const auto& h : hulme) o.omega.push_back(std::sqrt(h.ka * g / a));
+  o.heading = {std::numbers::pi};
+  BemResult r = solve_bem(mesh, o);
+  EXPECT_EQ(r.n_panels, 1296);
+  const double m0 = rho * 2.0 / 3.0 * std::numbers::pi * a * a * a;
+  for (size_t i = 0; i < o.omega.size(); ++i) {
+    double mu = r.A[i](2, 2) / m0, lambda = r.B[i](2, 2) / (m0 * o.omega[i]);
+    double tol = hulme[i].ka <= 3.0 ? 0.005 : 0.03;
+    EXPECT_NEAR(mu / hulme[i].mu, 1.0, tol) << "ka " << hulme[i].ka;
+    EXPECT_NEAR(lambda / hulme[i].lambda, 1.0, tol) << "ka " << hulme[i].ka;
+  }
+}

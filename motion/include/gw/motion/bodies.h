@@ -8,7 +8,8 @@ namespace gw::motion::bodies {
 // Floating hemisphere of radius a, centre on the waterline: n_theta panels from the
 // waterline to the bottom pole (triangles there), n_phi panels around the half y >= 0
 // (half = true: declared half mesh) or around the whole body (2 n_phi, half = false).
-// Corners are placed on the sphere of radius a (cosine-graded in theta when graded).
+// Corners are placed on the sphere of radius a; graded: rows cosine-graded in the polar angle,
+// finest at the waterline.
 gw::Mesh hemisphere(double a, int n_theta, int n_phi, bool half, bool graded = false);
 
 // Wetted surface of a box L x B x T (x in [-L/2, L/2], y in [-B/2, B/2], z in [-T, 0]),
