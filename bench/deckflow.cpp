@@ -56,8 +56,8 @@ void dam_break(int n, int threads, double t_sim) {
   std::printf("dam break %5d^2 cells, %d thread(s): %5ld steps in %7.3f s wall: %7.1f M cell updates/s "
               "(one update = one cell through both RK2 stages)\n",
               n, threads, steps, el, cells * steps / el / 1e6);
-  std::printf("    main-thread CPU s: primitives %.3f, slopes %.3f, faces %.3f, boundary %.3f, update %.3f, loads %.3f\n",
-              T.primitives, T.slopes, T.faces, T.boundary, T.update, T.loads);
+  std::printf("    main-thread CPU s: sweeps %.3f, boundary faces %.3f, loads %.3f, step control %.3f\n", T.sweep,
+              T.boundary, T.loads, T.other);
 }
 
 // A CG47-like forward deck (about the bow 55 m of a 161 m cruiser) and 30 min of harmonic
@@ -165,9 +165,8 @@ int main(int argc, char** argv) {
   std::printf("%.0f-s deck run (CG47-like bow deck, %d deck cells, motion step %.2f s, 1 thread): %.2f s wall "
               "(goal <= 5 s for 1800 s), %ld sub-steps, max volume %.1f m^3, inflow %.1f m^3, mass error %.1e\n",
               duration, r.deck_cells, dt, el, r.substeps, r.max_volume, r.inflow, r.mass_error);
-  std::printf("    time loop CPU %.2f s: primitives %.3f, slopes %.3f, faces %.3f, boundary %.3f, update %.3f, loads %.3f\n",
-              r.run_cpu_s, r.timing.primitives, r.timing.slopes, r.timing.faces, r.timing.boundary, r.timing.update,
-              r.timing.loads);
+  std::printf("    time loop CPU %.2f s: sweeps %.3f, boundary faces %.3f, loads %.3f, step control %.3f\n", r.run_cpu_s,
+              r.timing.sweep, r.timing.boundary, r.timing.loads, r.timing.other);
   fs::path out = fs::temp_directory_path() / "gw_bench_deckflow.h5";
   o.out = out;
   o.field_every = 10;

@@ -56,8 +56,6 @@ inline double mclim(double a, double b) {
   return a * b > 0.0 ? (a > 0.0 ? m : -m) : 0.0;
 }
 
-inline double limit(double a, double b, bool mc) { return mc ? mclim(a, b) : minmod(a, b); }
-
 // HLLC flux with hydrostatic reconstruction on one face, normal direction n, tangential t.
 // L/R: reconstructed surface eta, depth h, velocities; hc, dz: the cell-centre depth and
 // (face bed - centre bed) of each side, for the centred bed-slope term (Audusse et al. 2004,
@@ -103,31 +101,595 @@ inline void face_flux(double etaL, double hL, double unL, double utL, double hcL
   smax = any ? std::max(std::abs(SL), std::abs(SR)) : 0.0;
 }
 
+// Effective-gravity constants of one stage, as plain scalars for the vector loops.
+struct Forcing {
+  double c0x = 0, c0y = 0, c0z = 0, M00 = 0, M01 = 0, M02 = 0, M10 = 0, M11 = 0, M12 = 0, M20 = 0, M21 = 0, M22 = 0;
+  double wx = 0, wy = 0, wz2 = 0;       // omega x, omega y, 2 omega z
+  double xr = 0, yr = 0, axr = 0, ayr = 0, ign = 1;  // reference point, uniform in-plane part, 1 / g_n,ref
+  double hmin = 0, gfloor = 0;
+};
+
+// Primitive variables of one cell: velocities, wet flag, normal gravity (clamped and raw) and
+// the surface on the effective bed. The row sweep and the boundary faces share it.
+inline void primitives(double h, double hu, double hv, double x, double y, double zb, const Forcing& f, double& u,
+                       double& v, double& w, double& gn, double& gnr, double& eta) {
+  const bool wet = h > f.hmin;  // non-fluid cells hold h = 0
+  const double ih = wet ? 1.0 / h : 0.0;
+  u = hu * ih, v = hv * ih;
+  w = wet ? 1.0 : 0.0;
+  const double gz = f.c0z + f.M20 * x + f.M21 * y + f.M22 * zb;
+  gnr = -gz + 2.0 * (f.wx * v - f.wy * u);
+  gn = std::max(gnr, f.gfloor);
+  const double z = zb - (f.axr * (x - f.xr) + f.ayr * (y - f.yr)) * f.ign;
+  eta = h + z;
+}
+
+// Stage-1 state of a cell, U1 = U0 + a L(U0) (a = dt inside the active box, 0 outside where
+// the cell is dry and not updated): masked to fluid cells, negatives clipped (clip = the
+// removed depth), no momentum below h_min.
+inline void stage1_state(double h0, double hu0, double hv0, double lh, double lhu, double lhv, double fl, double a,
+                         double hmin, double& h, double& hu, double& hv, double& clip) {
+  double hn = (h0 + a * lh) * fl;
+  const double hun = (hu0 + a * lhu) * fl, hvn = (hv0 + a * lhv) * fl;
+  clip = hn < 0.0 ? -hn : 0.0;
+  hn = std::max(hn, 0.0);
+  const bool moving = hn > hmin;
+  h = hn;
+  hu = moving ? hun : 0.0;
+  hv = moving ? hvn : 0.0;
+}
+
+template <bool MC>
+inline double lim(double a, double b) {
+  if constexpr (MC) return mclim(a, b);
+  else return minmod(a, b);
+}
+
+// Row buffers of one thread for the fused sweep: a ring of 4 rows of primitives, 2 rows of
+// y-slopes, 2 rows of y-face fluxes, one row of x-slopes and x-face fluxes.
+struct RowBuf {
+  std::vector<double> mem;
+  double *h[4], *hu[4], *hv[4], *u[4], *v[4], *w[4], *gn[4], *eta[4];
+  double *se[2], *sh[2], *su[2], *sv[2];
+  double *yfh[2], *yfnL[2], *yfnR[2], *yft[2];
+  double *xe, *xh, *xu, *xv, *xfh, *xfnL, *xfnR, *xft;
+  void init(int width) {
+    const size_t W = (size_t(width) + 15) / 8 * 8;
+    mem.assign(56 * W + 8, 0.0);  // slopes stay 0 for first order
+    double* p = mem.data();
+    auto take = [&]() {
+      double* r = p;
+      p += W;
+      return r;
+    };
+    for (int s = 0; s < 4; ++s) {
+      h[s] = take(), hu[s] = take(), hv[s] = take(), u[s] = take(), v[s] = take(), w[s] = take(), gn[s] = take(),
+      eta[s] = take();
+    }
+    for (int s = 0; s < 2; ++s) {
+      se[s] = take(), sh[s] = take(), su[s] = take(), sv[s] = take();
+      yfh[s] = take(), yfnL[s] = take(), yfnR[s] = take(), yft[s] = take();
+    }
+    xe = take(), xh = take(), xu = take(), xv = take(), xfh = take(), xfnL = take(), xfnR = take(), xft = take();
+  }
+};
+
+struct StageOut {
+  double rate = 0;          // max over faces of |S|/dx + |S|/dy (1/s)
+  double in = 0, out = 0;   // boundary volume rates, m^3/s
+  double min_gn = 1e300;
+  double clip = 0;          // stage 2: depth clipped in both stages (sum over cells, m)
+  double hmax = 0, hsum = 0;  // stage 2: of the new state
+};
+
 }  // namespace
 
 struct Solver::Impl {
   int nx, ny, NX, NY;
   size_t N;
   int nt;
-  std::vector<double> fl, zb, zeff, h, hu, hv, h0, hu0, hv0, u, v, eta, gn, w;
-  std::vector<double> sxe, sxh, sxu, sxv, sye, syh, syu, syv;
-  std::vector<double> fxh, fxnL, fxnR, fxt, fyh, fynL, fynR, fyt;
-  std::vector<double> xc, yc;  // padded centres
-  std::vector<double> rowmax_x, rowmax_y, rowbuf, rowmin;
+  std::vector<double> fl, zb;
+  std::vector<double> h, hu, hv;     // state
+  std::vector<double> hs, hus, hvs;  // stage-2 output (swapped with the state when accepted)
+  std::vector<double> lh, lhu, lhv;  // L(U0) of stage 1 inside the active box
+  std::vector<double> xcol, ycol;    // cell centres of padded columns / rows
+  std::vector<RowBuf> bufs;          // one per thread
+  // Boundary faces: padded cell, length, face column (x-faces: the face lies between columns
+  // fcol and fcol + 1), their fluxes of the current stage (signed as the interior fluxes).
+  std::vector<size_t> bcell;
+  std::vector<int> fcol;
+  std::vector<double> blen, bq, bm, bt;
+  // Face lists (ascending face index): by cell row (all faces), x-faces by cell row, y-faces
+  // by face row + 1 (the y-face between rows jf and jf + 1 is stored at row jf >= -1).
+  std::vector<int> crow_s, crow, xrow_s, xrow, yrow_s, yrow;
+  std::vector<double> row_clip1, row_clip2, row_hmax, row_hsum, row_mingn;
+  std::vector<int> row_i0, row_i1;
+  std::vector<double> blk_sx, blk_sy;
   std::vector<double> elev, evx, evy;
-  std::vector<size_t> bcell, bface;  // padded cell and face index per boundary face
-  std::vector<double> blen;
+  std::vector<int> panel_of;  // padded cell -> deck panel (-1: not fluid)
   Eigen::Vector3d rref = Eigen::Vector3d::Zero();
-  // forcing of the current stage
   Field F;
-  double ax_ref = 0, ay_ref = 0, gn_ref = 9.81;
-  double in_rate = 0, out_rate = 0;
-  int r0 = 0, r1 = -1;
+  Forcing fc;
+  // Active box of the step (cells), the box where the spare arrays may be non-zero, and the
+  // wet box of the state (valid after a step; set_state invalidates it).
+  int r0 = 0, r1 = -1, c0 = 0, c1 = -1;
+  int sr0 = 0, sr1 = -1, sc0 = 0, sc1 = -1;
+  bool wet_valid = false;
+  int wj0 = 0, wj1 = -1, wi0 = 0, wi1 = -1;
+  double hmax = 0;
   Timing timing;
-  std::vector<double> load_d, load_w, load_ww;  // loads_update() buffers
-  mutable std::vector<size_t> pcell;            // padded index of each deck panel
+  std::vector<double> load_w, load_ww;
   size_t P(int i, int j) const { return size_t(j + 2) * NX + size_t(i + 2); }
 };
+
+namespace {
+
+using Impl = Solver::Impl;
+
+void set_forcing(Impl& m, const Params& p, const Environment& env, double t) {
+  m.F = env.field(t);
+  const Field& F = m.F;
+  const Eigen::Vector3d gr = F.c0 + F.M * m.rref;
+  Forcing& f = m.fc;
+  f.c0x = F.c0.x(), f.c0y = F.c0.y(), f.c0z = F.c0.z();
+  f.M00 = F.M(0, 0), f.M01 = F.M(0, 1), f.M02 = F.M(0, 2);
+  f.M10 = F.M(1, 0), f.M11 = F.M(1, 1), f.M12 = F.M(1, 2);
+  f.M20 = F.M(2, 0), f.M21 = F.M(2, 1), f.M22 = F.M(2, 2);
+  f.wx = F.omega.x(), f.wy = F.omega.y(), f.wz2 = 2.0 * F.omega.z();
+  f.xr = m.rref.x(), f.yr = m.rref.y();
+  f.axr = gr.x(), f.ayr = gr.y();
+  f.ign = 1.0 / std::max(-gr.z(), p.gn_floor);
+  f.hmin = p.h_min, f.gfloor = p.gn_floor;
+}
+
+// Boundary faces of the active box (exact Riemann solutions) on the stage state: U0, or
+// (stage 2) U1 formed from U0 and L(U0) exactly as the sweep forms it. Fixed order.
+void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, bool s2, double dt, StageOut& so,
+                    double& bs) {
+  if (env.n_edge_points() > 0) env.edge(t, m.elev.data(), m.evx.data(), m.evy.data());
+  const Forcing& fc = m.fc;
+  bs = 0;
+  for (int j = m.r0; j <= m.r1; ++j)
+    for (int e = m.crow_s[j]; e < m.crow_s[j + 1]; ++e) {
+      const int n = m.crow[e];
+      const BoundaryFace& f = d.faces[size_t(n)];
+      if (f.i < m.c0 || f.i > m.c1) continue;
+      const size_t c = m.bcell[size_t(n)];
+      double h = m.h[c], hu = m.hu[c], hv = m.hv[c], cl;
+      if (s2) stage1_state(m.h[c], m.hu[c], m.hv[c], m.lh[c], m.lhu[c], m.lhv[c], m.fl[c], dt, fc.hmin, h, hu, hv, cl);
+      double uu, vv, ww, g, gr, ee;
+      primitives(h, hu, hv, m.xcol[size_t(f.i + 2)], m.ycol[size_t(f.j + 2)], m.zb[c], fc, uu, vv, ww, g, gr, ee);
+      const double sgn = f.side;
+      const double un = sgn * (f.dir == 0 ? uu : vv);
+      const double ut = f.dir == 0 ? vv : uu;
+      double qo = 0, mo = 0, to = 0, hext = 0;
+      switch (f.kind) {
+        case FaceKind::wall: {
+          const double hs = wall_depth(h, un, g);
+          mo = 0.5 * g * hs * hs;
+          break;
+        }
+        case FaceKind::open: {
+          if (un >= 0) {
+            qo = h * un, mo = qo * un + 0.5 * g * h * h, to = qo * ut;
+          } else {
+            const double hs = wall_depth(h, un, g);
+            mo = 0.5 * g * hs * hs;
+          }
+          break;
+        }
+        case FaceKind::inflow: {
+          RiemannState r = exact_riemann(h, un, f.in_h, f.in_un, g);
+          hext = f.in_h;
+          qo = r.h * r.u, mo = qo * r.u + 0.5 * g * r.h * r.h, to = qo * (r.from_left ? ut : f.in_ut);
+          break;
+        }
+        case FaceKind::edge: {
+          const double b = f.crest;
+          // edge_a < 0: no sea outside (a free-fall edge of a validation tank).
+          const bool sea = f.edge_a >= 0;
+          const double ex = sea ? f.edge_w * m.elev[f.edge_a] + (1.0 - f.edge_w) * m.elev[f.edge_b] - b : -1.0;
+          const double vt = !sea ? 0.0
+                            : f.dir == 0 ? f.edge_w * m.evy[f.edge_a] + (1.0 - f.edge_w) * m.evy[f.edge_b]
+                                         : f.edge_w * m.evx[f.edge_a] + (1.0 - f.edge_w) * m.evx[f.edge_b];
+          // The water above the crest meets the sea reservoir (depth = exceedance, at rest
+          // normal to the edge): inflow by the dam-break analogy, or free fall into a dry ghost.
+          const double ho = std::max(0.0, h - b);
+          RiemannState r = exact_riemann(ho, un, std::max(0.0, ex), 0.0, g);
+          hext = std::max(0.0, ex);
+          qo = r.h * r.u, mo = qo * r.u + 0.5 * g * r.h * r.h, to = qo * (r.from_left ? ut : vt);
+          if (b > 0) {  // hydrostatic wall-face pressure on the bulwark below its top
+            const double hs = wall_depth(h, un, g);
+            const double mm = std::min(hs, b);
+            mo += g * (hs * mm - 0.5 * mm * mm);
+          }
+          break;
+        }
+      }
+      m.bq[size_t(n)] = sgn * qo, m.bm[size_t(n)] = mo, m.bt[size_t(n)] = sgn * to;
+      const double vol = qo * m.blen[size_t(n)];
+      if (vol > 0) so.out += vol;
+      else so.in -= vol;
+      // Boundary wave speeds (the wall and edge states move at most at |un| + 2c).
+      bs = std::max(bs, std::max(std::abs(un), std::abs(f.in_un)) + 2.0 * std::sqrt(g * std::max(h, hext)));
+    }
+}
+
+// One stage on the rows [ja, jb] of the active box, fused: primitives, limited slopes, every
+// x- and y-face flux once (boundary faces overridden by boundary_faces()), and the update.
+// Stage 1 (S2 = false) stores L(U0) (dt is not known yet); stage 2 forms U1 = U0 + dt L(U0)
+// on the fly and writes U = (U0 + U1 + dt L(U1)) / 2 to the spare arrays. Rows of the block's
+// stencil outside it are recomputed, so the result does not depend on the blocking.
+template <bool S2, bool MUSCL, bool MC>
+void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B, double& sx_out, double& sy_out) {
+  const Forcing fc = m.fc;
+  const double hmin = fc.hmin;
+  const int off = m.c0 - 2;         // buffer column q holds cell column off + q
+  const int nq = m.c1 - m.c0 + 5;   // box plus 2 stencil columns each side
+  const int qa = 2, qb = nq - 3;    // the box columns
+  const double idx = 1.0 / d.dx, idy = 1.0 / d.dy;
+  const double* __restrict xc = m.xcol.data() + (off + 2);
+  double sx = 0, sy = 0;
+
+  auto prim_row = [&](int j) {
+    const int s = (j + 8) & 3;
+    const size_t g = m.P(off, j);
+    const double* __restrict h0 = m.h.data() + g;
+    const double* __restrict hu0 = m.hu.data() + g;
+    const double* __restrict hv0 = m.hv.data() + g;
+    const double* __restrict fl = m.fl.data() + g;
+    const double* __restrict zb = m.zb.data() + g;
+    double* __restrict H = B.h[s];
+    double* __restrict HU = B.hu[s];
+    double* __restrict HV = B.hv[s];
+    double* __restrict U = B.u[s];
+    double* __restrict V = B.v[s];
+    double* __restrict Wt = B.w[s];
+    double* __restrict G = B.gn[s];
+    double* __restrict E = B.eta[s];
+    const double y = m.ycol[size_t(j + 2)];
+    double mn = 1e300, cl = 0;
+    if constexpr (S2) {
+      const double* __restrict lh = m.lh.data() + g;
+      const double* __restrict lhu = m.lhu.data() + g;
+      const double* __restrict lhv = m.lhv.data() + g;
+      const bool rowin = j >= m.r0 && j <= m.r1;
+#pragma omp simd reduction(min : mn) reduction(+ : cl)
+      for (int q = 0; q < nq; ++q) {
+        const double a = rowin && q >= qa && q <= qb ? dt : 0.0;
+        double hh, hhu, hhv, c;
+        stage1_state(h0[q], hu0[q], hv0[q], lh[q], lhu[q], lhv[q], fl[q], a, hmin, hh, hhu, hhv, c);
+        cl += c;
+        H[q] = hh, HU[q] = hhu, HV[q] = hhv;
+        double uu, vv, ww, gg, gr, ee;
+        primitives(hh, hhu, hhv, xc[q], y, zb[q], fc, uu, vv, ww, gg, gr, ee);
+        U[q] = uu, V[q] = vv, Wt[q] = ww, G[q] = gg, E[q] = ee;
+        mn = std::min(mn, hh > 0.0 ? gr : 1e300);
+      }
+    } else {
+#pragma omp simd reduction(min : mn)
+      for (int q = 0; q < nq; ++q) {
+        const double hh = h0[q], hhu = hu0[q], hhv = hv0[q];
+        H[q] = hh, HU[q] = hhu, HV[q] = hhv;
+        double uu, vv, ww, gg, gr, ee;
+        primitives(hh, hhu, hhv, xc[q], y, zb[q], fc, uu, vv, ww, gg, gr, ee);
+        U[q] = uu, V[q] = vv, Wt[q] = ww, G[q] = gg, E[q] = ee;
+        mn = std::min(mn, hh > 0.0 ? gr : 1e300);
+      }
+    }
+    if (j >= ja && j <= jb) {
+      m.row_mingn[size_t(j + 2)] = mn;
+      m.row_clip1[size_t(j + 2)] = cl;
+    }
+  };
+
+  auto slope_y = [&](int j) {
+    const int a = (j + 7) & 3, b = (j + 8) & 3, c = (j + 9) & 3, s = (j + 8) & 1;
+    const double* __restrict wa = B.w[a];
+    const double* __restrict wb = B.w[b];
+    const double* __restrict wc = B.w[c];
+    const double* __restrict ea = B.eta[a];
+    const double* __restrict eb = B.eta[b];
+    const double* __restrict ec = B.eta[c];
+    const double* __restrict ha = B.h[a];
+    const double* __restrict hb = B.h[b];
+    const double* __restrict hc = B.h[c];
+    const double* __restrict ua = B.u[a];
+    const double* __restrict ub = B.u[b];
+    const double* __restrict uc = B.u[c];
+    const double* __restrict va = B.v[a];
+    const double* __restrict vb = B.v[b];
+    const double* __restrict vc = B.v[c];
+    double* __restrict se = B.se[s];
+    double* __restrict sh = B.sh[s];
+    double* __restrict su = B.su[s];
+    double* __restrict sv = B.sv[s];
+#pragma omp simd
+    for (int q = qa; q <= qb; ++q) {
+      const double o = wa[q] * wb[q] * wc[q];
+      se[q] = o * lim<MC>(eb[q] - ea[q], ec[q] - eb[q]);
+      sh[q] = o * lim<MC>(hb[q] - ha[q], hc[q] - hb[q]);
+      su[q] = o * lim<MC>(ub[q] - ua[q], uc[q] - ub[q]);
+      sv[q] = o * lim<MC>(vb[q] - va[q], vc[q] - vb[q]);
+    }
+  };
+
+  // y-faces between rows jf and jf + 1.
+  auto face_y = [&](int jf) {
+    const int a = (jf + 8) & 3, b = (jf + 9) & 3, sa = (jf + 8) & 1, sb = (jf + 9) & 1;
+    const double* __restrict e = B.eta[a];
+    const double* __restrict h = B.h[a];
+    const double* __restrict u = B.u[a];
+    const double* __restrict v = B.v[a];
+    const double* __restrict g = B.gn[a];
+    const double* __restrict er = B.eta[b];
+    const double* __restrict hr = B.h[b];
+    const double* __restrict ur = B.u[b];
+    const double* __restrict vr = B.v[b];
+    const double* __restrict gr = B.gn[b];
+    const double* __restrict se = B.se[sa];
+    const double* __restrict sh = B.sh[sa];
+    const double* __restrict su = B.su[sa];
+    const double* __restrict sv = B.sv[sa];
+    const double* __restrict ser = B.se[sb];
+    const double* __restrict shr = B.sh[sb];
+    const double* __restrict sur = B.su[sb];
+    const double* __restrict svr = B.sv[sb];
+    double* __restrict fh = B.yfh[sa];
+    double* __restrict fnL = B.yfnL[sa];
+    double* __restrict fnR = B.yfnR[sa];
+    double* __restrict ft = B.yft[sa];
+    double smax = 0;
+#pragma omp simd reduction(max : smax)
+    for (int q = qa; q <= qb; ++q) {
+      double s;
+      face_flux(e[q] + 0.5 * se[q], h[q] + 0.5 * sh[q], v[q] + 0.5 * sv[q], u[q] + 0.5 * su[q], h[q],
+                0.5 * (se[q] - sh[q]), er[q] - 0.5 * ser[q], hr[q] - 0.5 * shr[q], vr[q] - 0.5 * svr[q],
+                ur[q] - 0.5 * sur[q], hr[q], -0.5 * (ser[q] - shr[q]), 0.5 * (g[q] + gr[q]), hmin, fh[q], fnL[q],
+                fnR[q], ft[q], s);
+      smax = std::max(smax, s);
+    }
+    sy = std::max(sy, smax);
+    for (int e2 = m.yrow_s[size_t(jf + 1)]; e2 < m.yrow_s[size_t(jf + 2)]; ++e2) {
+      const int n = m.yrow[size_t(e2)];
+      const BoundaryFace& f = d.faces[size_t(n)];
+      if (f.j < m.r0 || f.j > m.r1 || f.i < m.c0 || f.i > m.c1) continue;
+      const int q = f.i - off;
+      fh[q] = m.bq[size_t(n)], fnL[q] = fnR[q] = m.bm[size_t(n)], ft[q] = m.bt[size_t(n)];
+    }
+  };
+
+  auto faces_x = [&](int j) {
+    const int a = (j + 8) & 3;
+    const double* __restrict e = B.eta[a];
+    const double* __restrict h = B.h[a];
+    const double* __restrict u = B.u[a];
+    const double* __restrict v = B.v[a];
+    const double* __restrict w = B.w[a];
+    const double* __restrict g = B.gn[a];
+    double* __restrict se = B.xe;
+    double* __restrict sh = B.xh;
+    double* __restrict su = B.xu;
+    double* __restrict sv = B.xv;
+    if constexpr (MUSCL) {
+#pragma omp simd
+      for (int q = 1; q <= nq - 2; ++q) {
+        const double o = w[q - 1] * w[q] * w[q + 1];
+        se[q] = o * lim<MC>(e[q] - e[q - 1], e[q + 1] - e[q]);
+        sh[q] = o * lim<MC>(h[q] - h[q - 1], h[q + 1] - h[q]);
+        su[q] = o * lim<MC>(u[q] - u[q - 1], u[q + 1] - u[q]);
+        sv[q] = o * lim<MC>(v[q] - v[q - 1], v[q + 1] - v[q]);
+      }
+    }
+    double* __restrict fh = B.xfh;
+    double* __restrict fnL = B.xfnL;
+    double* __restrict fnR = B.xfnR;
+    double* __restrict ft = B.xft;
+    double smax = 0;
+#pragma omp simd reduction(max : smax)
+    for (int q = 1; q <= nq - 3; ++q) {
+      const int r = q + 1;
+      double s;
+      face_flux(e[q] + 0.5 * se[q], h[q] + 0.5 * sh[q], u[q] + 0.5 * su[q], v[q] + 0.5 * sv[q], h[q],
+                0.5 * (se[q] - sh[q]), e[r] - 0.5 * se[r], h[r] - 0.5 * sh[r], u[r] - 0.5 * su[r], v[r] - 0.5 * sv[r],
+                h[r], -0.5 * (se[r] - sh[r]), 0.5 * (g[q] + g[r]), hmin, fh[q], fnL[q], fnR[q], ft[q], s);
+      smax = std::max(smax, s);
+    }
+    sx = std::max(sx, smax);
+    for (int e2 = m.xrow_s[size_t(j)]; e2 < m.xrow_s[size_t(j + 1)]; ++e2) {
+      const int n = m.xrow[size_t(e2)];
+      const BoundaryFace& f = d.faces[size_t(n)];
+      if (f.i < m.c0 || f.i > m.c1) continue;
+      const int q = m.fcol[size_t(n)] - off;
+      fh[q] = m.bq[size_t(n)], fnL[q] = fnR[q] = m.bm[size_t(n)], ft[q] = m.bt[size_t(n)];
+    }
+  };
+
+  auto update = [&](int j) {
+    const int a = (j + 8) & 3, lo = (j + 7) & 1, hi = (j + 8) & 1;
+    const size_t g = m.P(off, j);
+    const double* __restrict fl = m.fl.data() + g;
+    const double* __restrict zb = m.zb.data() + g;
+    const double* __restrict H = B.h[a];
+    const double* __restrict HU = B.hu[a];
+    const double* __restrict HV = B.hv[a];
+    const double* __restrict U = B.u[a];
+    const double* __restrict V = B.v[a];
+    const double* __restrict xfh = B.xfh;
+    const double* __restrict xfnL = B.xfnL;
+    const double* __restrict xfnR = B.xfnR;
+    const double* __restrict xft = B.xft;
+    const double* __restrict lfh = B.yfh[lo];
+    const double* __restrict lfnR = B.yfnR[lo];
+    const double* __restrict lft = B.yft[lo];
+    const double* __restrict ufh = B.yfh[hi];
+    const double* __restrict ufnL = B.yfnL[hi];
+    const double* __restrict uft = B.yft[hi];
+    const double y = m.ycol[size_t(j + 2)];
+    const double ay0 = fc.c0y + fc.M11 * y - fc.ayr, ax0 = fc.c0x + fc.M01 * y - fc.axr;
+    if constexpr (!S2) {
+      double* __restrict lh = m.lh.data() + g;
+      double* __restrict lhu = m.lhu.data() + g;
+      double* __restrict lhv = m.lhv.data() + g;
+#pragma omp simd
+      for (int q = qa; q <= qb; ++q) {
+        const double ax = ax0 + fc.M00 * xc[q] + fc.M02 * zb[q];
+        const double ay = ay0 + fc.M10 * xc[q] + fc.M12 * zb[q];
+        const double su = H[q] * (ax + fc.wz2 * V[q]);
+        const double sv = H[q] * (ay - fc.wz2 * U[q]);
+        lh[q] = -((xfh[q] - xfh[q - 1]) * idx + (ufh[q] - lfh[q]) * idy);
+        lhu[q] = ((xfnR[q - 1] - xfnL[q]) * idx + (lft[q] - uft[q]) * idy) + su;
+        lhv[q] = ((xft[q - 1] - xft[q]) * idx + (lfnR[q] - ufnL[q]) * idy) + sv;
+        (void)fl;
+      }
+    } else {
+      const double* __restrict h0 = m.h.data() + g;
+      const double* __restrict hu0 = m.hu.data() + g;
+      const double* __restrict hv0 = m.hv.data() + g;
+      double* __restrict ho = m.hs.data() + g;
+      double* __restrict huo = m.hus.data() + g;
+      double* __restrict hvo = m.hvs.data() + g;
+      double clip = 0, hmx = 0, hsum = 0;
+      int i0 = 1 << 30, i1 = -1;
+#pragma omp simd reduction(+ : clip, hsum) reduction(max : hmx, i1) reduction(min : i0)
+      for (int q = qa; q <= qb; ++q) {
+        const double ax = ax0 + fc.M00 * xc[q] + fc.M02 * zb[q];
+        const double ay = ay0 + fc.M10 * xc[q] + fc.M12 * zb[q];
+        const double su = H[q] * (ax + fc.wz2 * V[q]);
+        const double sv = H[q] * (ay - fc.wz2 * U[q]);
+        const double Lh = -((xfh[q] - xfh[q - 1]) * idx + (ufh[q] - lfh[q]) * idy);
+        const double Lhu = ((xfnR[q - 1] - xfnL[q]) * idx + (lft[q] - uft[q]) * idy) + su;
+        const double Lhv = ((xft[q - 1] - xft[q]) * idx + (lfnR[q] - ufnL[q]) * idy) + sv;
+        double hn = 0.5 * (h0[q] + (H[q] + dt * Lh)) * fl[q];
+        const double hun = 0.5 * (hu0[q] + (HU[q] + dt * Lhu)) * fl[q];
+        const double hvn = 0.5 * (hv0[q] + (HV[q] + dt * Lhv)) * fl[q];
+        clip += hn < 0.0 ? -hn : 0.0;
+        hn = std::max(hn, 0.0);
+        const bool moving = hn > hmin;
+        ho[q] = hn;
+        huo[q] = moving ? hun : 0.0;
+        hvo[q] = moving ? hvn : 0.0;
+        hmx = std::max(hmx, hn);
+        hsum += hn;
+        i0 = std::min(i0, hn > 0.0 ? q : 1 << 30);
+        i1 = std::max(i1, hn > 0.0 ? q : -1);
+      }
+      m.row_clip2[size_t(j + 2)] = clip;
+      m.row_hmax[size_t(j + 2)] = hmx;
+      m.row_hsum[size_t(j + 2)] = hsum;
+      m.row_i0[size_t(j + 2)] = i1 >= 0 ? i0 + off : 1 << 30;
+      m.row_i1[size_t(j + 2)] = i1 >= 0 ? i1 + off : -1;
+    }
+  };
+
+  for (int j = ja - 2; j <= ja + 1; ++j) prim_row(j);
+  if constexpr (MUSCL) slope_y(ja - 1), slope_y(ja);
+  face_y(ja - 1);
+  for (int j = ja; j <= jb; ++j) {
+    prim_row(j + 2);
+    if constexpr (MUSCL) slope_y(j + 1);
+    face_y(j);
+    faces_x(j);
+    update(j);
+  }
+  sx_out = sx, sy_out = sy;
+}
+
+template <bool S2, bool MUSCL, bool MC>
+void sweep_all(Impl& m, const Domain& d, double dt) {
+  const int rows = m.r1 - m.r0 + 1;
+  // Blocks of >= 16 rows: the priming of a block recomputes 4 rows of primitives.
+  const int nb = std::max(1, std::min(m.nt, rows / 16));
+  if (nb == 1) {
+    sweep_block<S2, MUSCL, MC>(m, d, dt, m.r0, m.r1, m.bufs[0], m.blk_sx[0], m.blk_sy[0]);
+    return;
+  }
+#pragma omp parallel for num_threads(nb) schedule(static, 1)
+  for (int b = 0; b < nb; ++b) {
+    const int ja = m.r0 + int(long(rows) * b / nb), jb = m.r0 + int(long(rows) * (b + 1) / nb) - 1;
+    sweep_block<S2, MUSCL, MC>(m, d, dt, ja, jb, m.bufs[size_t(omp_get_thread_num())], m.blk_sx[size_t(b)],
+                               m.blk_sy[size_t(b)]);
+  }
+}
+
+// One stage: forcing at t, boundary faces, the fused sweep. Returns the Courant rate of the
+// stage state (max over faces), the boundary volume rates and (stage 2) the new state's stats.
+StageOut stage(Impl& m, const Domain& d, const Params& p, const Environment& env, double t, bool s2, double dt) {
+  StageOut so;
+  set_forcing(m, p, env, t);
+  double tc = thread_cpu();
+  double bs = 0;
+  boundary_faces(m, d, env, t, s2, dt, so, bs);
+  double tn = thread_cpu();
+  m.timing.boundary += tn - tc;
+  tc = tn;
+  const int rows = m.r1 - m.r0 + 1;
+  const int nb = std::max(1, std::min(m.nt, rows / 16));
+  std::fill(m.blk_sx.begin(), m.blk_sx.end(), 0.0);
+  std::fill(m.blk_sy.begin(), m.blk_sy.end(), 0.0);
+  const bool muscl = p.order >= 2, mc = p.limiter == Limiter::mc;
+  if (s2) {
+    if (muscl && mc) sweep_all<true, true, true>(m, d, dt);
+    else if (muscl) sweep_all<true, true, false>(m, d, dt);
+    else sweep_all<true, false, false>(m, d, dt);
+  } else {
+    if (muscl && mc) sweep_all<false, true, true>(m, d, dt);
+    else if (muscl) sweep_all<false, true, false>(m, d, dt);
+    else sweep_all<false, false, false>(m, d, dt);
+  }
+  double sx = 0, sy = 0;
+  for (int b = 0; b < nb; ++b) sx = std::max(sx, m.blk_sx[size_t(b)]), sy = std::max(sy, m.blk_sy[size_t(b)]);
+  for (int j = m.r0; j <= m.r1; ++j) so.min_gn = std::min(so.min_gn, m.row_mingn[size_t(j + 2)]);
+  if (s2)
+    for (int j = m.r0; j <= m.r1; ++j) {
+      const size_t r = size_t(j + 2);
+      so.clip += m.row_clip1[r] + m.row_clip2[r];
+      so.hmax = std::max(so.hmax, m.row_hmax[r]);
+      so.hsum += m.row_hsum[r];
+    }
+  // Boundary faces: their states move at most at |un| + 2c; a cell may have two of them.
+  so.rate = std::max(sx / d.dx + sy / d.dy, bs * (1.0 / d.dx + 1.0 / d.dy));
+  m.timing.sweep += thread_cpu() - tc;
+  return so;
+}
+
+// The spare arrays may be non-zero on the spare box; clear what lies outside the new box, so
+// that after the swap the state is zero outside the box it was computed on.
+void clear_spare(Impl& m) {
+  auto zero = [&](int j, int i0, int i1) {
+    if (i1 < i0) return;
+    const size_t a = m.P(i0, j), b = m.P(i1, j) + 1;
+    std::fill(m.hs.begin() + long(a), m.hs.begin() + long(b), 0.0);
+    std::fill(m.hus.begin() + long(a), m.hus.begin() + long(b), 0.0);
+    std::fill(m.hvs.begin() + long(a), m.hvs.begin() + long(b), 0.0);
+  };
+  for (int j = m.sr0; j <= m.sr1; ++j) {
+    if (j < m.r0 || j > m.r1) {
+      zero(j, m.sc0, m.sc1);
+    } else {
+      zero(j, m.sc0, std::min(m.sc1, m.c0 - 1));
+      zero(j, std::max(m.sc0, m.c1 + 1), m.sc1);
+    }
+  }
+  m.sr0 = m.r0, m.sr1 = m.r1, m.sc0 = m.c0, m.sc1 = m.c1;
+}
+
+// Wet bounding box and maximum depth of the state by a full scan.
+void scan_wet(Impl& m) {
+  m.wj0 = m.ny, m.wj1 = -1, m.wi0 = m.nx, m.wi1 = -1, m.hmax = 0;
+  for (int j = 0; j < m.ny; ++j) {
+    const double* h = m.h.data() + m.P(0, j);
+    for (int i = 0; i < m.nx; ++i)
+      if (h[i] > 0) {
+        m.wj0 = std::min(m.wj0, j), m.wj1 = std::max(m.wj1, j);
+        m.wi0 = std::min(m.wi0, i), m.wi1 = std::max(m.wi1, i);
+        m.hmax = std::max(m.hmax, h[i]);
+      }
+  }
+  m.wet_valid = true;
+}
+
+}  // namespace
 
 Solver::Solver(Domain d, Params p, const Environment& env) : d_(std::move(d)), p_(p), env_(env), m_(new Impl) {
   Impl& m = *m_;
@@ -138,46 +700,63 @@ Solver::Solver(Domain d, Params p, const Environment& env) : d_(std::move(d)), p
   m.N = size_t(m.NX) * m.NY;
   // Small grids run on one thread: fork/join would cost more than the work.
   m.nt = p_.threads > 0 ? p_.threads : (m.N < 16384 ? 1 : omp_get_max_threads());
-  for (auto* a : {&m.fl, &m.zb, &m.zeff, &m.h, &m.hu, &m.hv, &m.h0, &m.hu0, &m.hv0, &m.u, &m.v, &m.eta, &m.gn, &m.w,
-                  &m.sxe, &m.sxh, &m.sxu, &m.sxv, &m.sye, &m.syh, &m.syu, &m.syv, &m.fxh, &m.fxnL, &m.fxnR, &m.fxt,
-                  &m.fyh, &m.fynL, &m.fynR, &m.fyt})
-    a->assign(m.N, 0.0);
-  m.xc.resize(m.N), m.yc.resize(m.N);
+  for (auto* a : {&m.fl, &m.zb, &m.h, &m.hu, &m.hv, &m.hs, &m.hus, &m.hvs, &m.lh, &m.lhu, &m.lhv}) a->assign(m.N, 0.0);
+  m.panel_of.assign(m.N, -1);
+  m.xcol.resize(size_t(m.NX)), m.ycol.resize(size_t(m.NY));
+  for (int i = -2; i < m.nx + 2; ++i) m.xcol[size_t(i + 2)] = d_.xc(i);
+  for (int j = -2; j < m.ny + 2; ++j) m.ycol[size_t(j + 2)] = d_.yc(j);
   double sx = 0, sy = 0, sz = 0;
   long nf = 0;
   for (int j = -2; j < m.ny + 2; ++j)
     for (int i = -2; i < m.nx + 2; ++i) {
       size_t k = m.P(i, j);
-      m.xc[k] = d_.xc(i), m.yc[k] = d_.yc(j);
       if (d_.is_fluid(i, j)) {
         m.fl[k] = 1.0;
         m.zb[k] = d_.zb[size_t(j) * d_.nx + i];
-        sx += m.xc[k], sy += m.yc[k], sz += m.zb[k];
+        sx += d_.xc(i), sy += d_.yc(j), sz += m.zb[k];
         ++nf;
+        m.panel_of[k] = int(deck_cells_.size());
         deck_cells_.push_back(j * d_.nx + i);
       }
     }
   if (nf == 0) throw InternalError("deckflow: no fluid cell in the grid");
   m.rref = Eigen::Vector3d(sx / nf, sy / nf, sz / nf);
-  m.rowmax_x.assign(m.NY, 0), m.rowmax_y.assign(m.NY, 0), m.rowbuf.assign(m.NY, 0), m.rowmin.assign(m.NY, 0);
-  for (const auto& f : d_.faces) {
+  const size_t nF = d_.faces.size();
+  m.bq.assign(nF, 0), m.bm.assign(nF, 0), m.bt.assign(nF, 0);
+  std::vector<std::vector<int>> crow(size_t(m.ny)), xrow(size_t(m.ny)), yrow(size_t(m.ny) + 1);
+  for (size_t n = 0; n < nF; ++n) {
+    const BoundaryFace& f = d_.faces[n];
     if (!d_.is_fluid(f.i, f.j)) throw InternalError("deckflow: boundary face on a non-fluid cell");
-    size_t c = m.P(f.i, f.j);
-    size_t fk = f.side > 0 ? c : (f.dir == 0 ? c - 1 : c - m.NX);
-    m.bcell.push_back(c), m.bface.push_back(fk);
+    m.bcell.push_back(m.P(f.i, f.j));
+    m.fcol.push_back(f.dir == 0 && f.side < 0 ? f.i - 1 : f.i);
     m.blen.push_back(f.dir == 0 ? d_.dy : d_.dx);
+    crow[size_t(f.j)].push_back(int(n));
+    if (f.dir == 0) xrow[size_t(f.j)].push_back(int(n));
+    else yrow[size_t(f.side > 0 ? f.j + 1 : f.j)].push_back(int(n));
     if (f.kind == FaceKind::edge && f.edge_a >= 0 &&
         (f.edge_a >= env.n_edge_points() || f.edge_b < 0 || f.edge_b >= env.n_edge_points()))
       throw InternalError("deckflow: edge face without deck-edge points");
   }
+  auto csr = [](const std::vector<std::vector<int>>& l, std::vector<int>& s, std::vector<int>& v) {
+    s.assign(1, 0);
+    for (const auto& r : l) {
+      v.insert(v.end(), r.begin(), r.end());
+      s.push_back(int(v.size()));
+    }
+  };
+  csr(crow, m.crow_s, m.crow), csr(xrow, m.xrow_s, m.xrow), csr(yrow, m.yrow_s, m.yrow);
   // Every fluid/non-fluid contact must be a boundary face, or water would flow into solids.
   auto cand = d_.boundary_candidates();
   if (cand.size() != d_.faces.size()) throw InternalError("deckflow: boundary faces do not cover the fluid region");
-  m.elev.assign(env.n_edge_points(), 0), m.evx = m.elev, m.evy = m.elev;
+  m.elev.assign(size_t(env.n_edge_points()), 0), m.evx = m.elev, m.evy = m.elev;
+  for (auto* a : {&m.row_clip1, &m.row_clip2, &m.row_hmax, &m.row_hsum, &m.row_mingn}) a->assign(size_t(m.NY), 0.0);
+  m.row_i0.assign(size_t(m.NY), 0), m.row_i1.assign(size_t(m.NY), -1);
+  m.bufs.resize(size_t(std::max(1, m.nt)));
+  for (auto& b : m.bufs) b.init(m.NX);
+  m.blk_sx.assign(m.bufs.size(), 0.0), m.blk_sy.assign(m.bufs.size(), 0.0);
   deck_fmax_.assign(deck_cells_.size(), 0.0);
   wall_fmax_.assign(d_.wall_panels.size(), 0.0);
   wall_wet_.assign(d_.wall_panels.size(), 0.0);
-  m.r0 = 0, m.r1 = m.ny - 1;
 }
 
 Solver::~Solver() { delete m_; }
@@ -194,6 +773,7 @@ void Solver::set_state(const std::vector<double>& h, const std::vector<double>& 
       m.hu[k] = f && m.h[k] > p_.h_min ? hu[s] : 0.0;
       m.hv[k] = f && m.h[k] > p_.h_min ? hv[s] : 0.0;
     }
+  m.wet_valid = false;
   v0_ = volume();
   inflow_ = outflow_ = clipped_ = film_ = 0;
 }
@@ -207,7 +787,7 @@ void Solver::set_at_rest(double level) {
   for (int j = 0; j < m.ny; ++j)
     for (int i = 0; i < m.nx; ++i) {
       size_t k = m.P(i, j);
-      const double ze = m.zb[k] - (gr.x() * (m.xc[k] - m.rref.x()) + gr.y() * (m.yc[k] - m.rref.y())) / gnr;
+      const double ze = m.zb[k] - (gr.x() * (d_.xc(i) - m.rref.x()) + gr.y() * (d_.yc(j) - m.rref.y())) / gnr;
       h[size_t(j) * m.nx + i] = m.fl[k] > 0 ? std::max(0.0, level - ze) : 0.0;
     }
   set_state(h, z, z);
@@ -248,322 +828,18 @@ double Solver::volume() const {
   return v * d_.dx * d_.dy;
 }
 
-namespace {
-
-struct StageOut {
-  double rate = 0;  // max over faces of |S|/dx + |S|/dy (1/s)
-  double in = 0, out = 0;  // boundary volume rates, m^3/s
-  double min_gn = 1e300;
-};
-
-}  // namespace
-
-// One right-hand-side evaluation at time t on the current state (m.h, m.hu, m.hv): fluxes
-// of every face of the active rows, boundary faces overridden.
-static StageOut compute_fluxes(Solver::Impl& m, const Domain& d, const Params& p, const Environment& env, double t) {
-  StageOut so;
-  m.F = env.field(t);
-  const Field& F = m.F;
-  const Eigen::Vector3d gr = F.c0 + F.M * m.rref;
-  m.ax_ref = gr.x(), m.ay_ref = gr.y();
-  m.gn_ref = std::max(-gr.z(), p.gn_floor);
-  const double c0x = F.c0.x(), c0y = F.c0.y(), c0z = F.c0.z();
-  (void)c0x, (void)c0y;
-  const double M20 = F.M(2, 0), M21 = F.M(2, 1), M22 = F.M(2, 2);
-  const double wx = F.omega.x(), wy = F.omega.y();
-  const double xr = m.rref.x(), yr = m.rref.y();
-  const double axr = m.ax_ref, ayr = m.ay_ref, ign = 1.0 / m.gn_ref;
-  const double hmin = p.h_min, gfloor = p.gn_floor;
-  const int NX = m.NX;
-  const int jp0 = std::max(-2, m.r0 - 2), jp1 = std::min(m.ny + 1, m.r1 + 2);
-  double tc = thread_cpu();
-  auto lap = [&](double& acc) {
-    const double n = thread_cpu();
-    acc += n - tc;
-    tc = n;
-  };
-  // 1. primitives, effective bed, normal gravity
-#pragma omp parallel for num_threads(m.nt) schedule(static)
-  for (int j = jp0; j <= jp1; ++j) {
-    const size_t b = size_t(j + 2) * NX;
-    const double* __restrict fl = m.fl.data() + b;
-    const double* __restrict zb = m.zb.data() + b;
-    const double* __restrict h = m.h.data() + b;
-    const double* __restrict hu = m.hu.data() + b;
-    const double* __restrict hv = m.hv.data() + b;
-    const double* __restrict xc = m.xc.data() + b;
-    const double* __restrict yc = m.yc.data() + b;
-    double* __restrict u = m.u.data() + b;
-    double* __restrict v = m.v.data() + b;
-    double* __restrict eta = m.eta.data() + b;
-    double* __restrict ze = m.zeff.data() + b;
-    double* __restrict gn = m.gn.data() + b;
-    double* __restrict w = m.w.data() + b;
-    double mn = 1e300;
-#pragma omp simd reduction(min : mn)
-    for (int i = 0; i < NX; ++i) {
-      const bool wet = fl[i] > 0.0 && h[i] > hmin;
-      const double ih = wet ? 1.0 / h[i] : 0.0;
-      const double uu = hu[i] * ih, vv = hv[i] * ih;
-      u[i] = uu, v[i] = vv;
-      w[i] = wet ? 1.0 : 0.0;
-      const double gz = c0z + M20 * xc[i] + M21 * yc[i] + M22 * zb[i];
-      const double gnr = -gz + 2.0 * (wx * vv - wy * uu);
-      gn[i] = std::max(gnr, gfloor);
-      mn = std::min(mn, h[i] > 0.0 ? gnr : 1e300);
-      const double z = zb[i] - (axr * (xc[i] - xr) + ayr * (yc[i] - yr)) * ign;
-      ze[i] = z;
-      eta[i] = h[i] + z;
-    }
-    m.rowmin[j + 2] = mn;
-  }
-  for (int j = jp0; j <= jp1; ++j) so.min_gn = std::min(so.min_gn, m.rowmin[j + 2]);
-  lap(m.timing.primitives);
-  // 2. limited slopes where the whole stencil is wet (first order next to dry cells and walls)
-  if (p.order >= 2) {
-    const int js0 = std::max(-1, m.r0 - 1), js1 = std::min(m.ny, m.r1 + 1);
-    const bool mc = p.limiter == Limiter::mc;
-#pragma omp parallel for num_threads(m.nt) schedule(static)
-    for (int j = js0; j <= js1; ++j) {
-      const size_t b = size_t(j + 2) * NX;
-      const double* __restrict w = m.w.data();
-      const double* __restrict e = m.eta.data();
-      const double* __restrict h = m.h.data();
-      const double* __restrict u = m.u.data();
-      const double* __restrict v = m.v.data();
-      double* __restrict sxe = m.sxe.data();
-      double* __restrict sxh = m.sxh.data();
-      double* __restrict sxu = m.sxu.data();
-      double* __restrict sxv = m.sxv.data();
-      double* __restrict sye = m.sye.data();
-      double* __restrict syh = m.syh.data();
-      double* __restrict syu = m.syu.data();
-      double* __restrict syv = m.syv.data();
-#pragma omp simd
-      for (int i = 1; i < NX - 1; ++i) {
-        const size_t k = b + i;
-        const double ox = w[k - 1] * w[k] * w[k + 1];
-        const double oy = w[k - NX] * w[k] * w[k + NX];
-        sxe[k] = ox * limit(e[k] - e[k - 1], e[k + 1] - e[k], mc);
-        sxh[k] = ox * limit(h[k] - h[k - 1], h[k + 1] - h[k], mc);
-        sxu[k] = ox * limit(u[k] - u[k - 1], u[k + 1] - u[k], mc);
-        sxv[k] = ox * limit(v[k] - v[k - 1], v[k + 1] - v[k], mc);
-        sye[k] = oy * limit(e[k] - e[k - NX], e[k + NX] - e[k], mc);
-        syh[k] = oy * limit(h[k] - h[k - NX], h[k + NX] - h[k], mc);
-        syu[k] = oy * limit(u[k] - u[k - NX], u[k + NX] - u[k], mc);
-        syv[k] = oy * limit(v[k] - v[k - NX], v[k + NX] - v[k], mc);
-      }
-    }
-  }
-  lap(m.timing.slopes);
-  // 3. x-faces of the active rows: face k lies between cells k and k + 1
-  const double* __restrict gn = m.gn.data();
-#pragma omp parallel for num_threads(m.nt) schedule(static)
-  for (int j = m.r0; j <= m.r1; ++j) {
-    const double* __restrict e = m.eta.data();
-    const double* __restrict h = m.h.data();
-    const double* __restrict u = m.u.data();
-    const double* __restrict v = m.v.data();
-    const double* __restrict se = m.sxe.data();
-    const double* __restrict sh = m.sxh.data();
-    const double* __restrict su = m.sxu.data();
-    const double* __restrict sv = m.sxv.data();
-    double* __restrict fh = m.fxh.data();
-    double* __restrict fnL = m.fxnL.data();
-    double* __restrict fnR = m.fxnR.data();
-    double* __restrict ft = m.fxt.data();
-    const size_t k0 = m.P(-1, j), k1 = m.P(m.nx - 1, j);
-    double smax = 0;
-#pragma omp simd reduction(max : smax)
-    for (size_t k = k0; k <= k1; ++k) {
-      const size_t r = k + 1;
-      double s;
-      face_flux(e[k] + 0.5 * se[k], h[k] + 0.5 * sh[k], u[k] + 0.5 * su[k], v[k] + 0.5 * sv[k], h[k],
-                0.5 * (se[k] - sh[k]), e[r] - 0.5 * se[r], h[r] - 0.5 * sh[r], u[r] - 0.5 * su[r], v[r] - 0.5 * sv[r],
-                h[r], -0.5 * (se[r] - sh[r]), 0.5 * (gn[k] + gn[r]), hmin, fh[k], fnL[k], fnR[k], ft[k], s);
-      smax = std::max(smax, s);
-    }
-    m.rowmax_x[j + 2] = smax;
-  }
-  lap(m.timing.faces);
-  // 4. y-faces: face k lies between cells k and k + NX (rows r and r + 1)
-#pragma omp parallel for num_threads(m.nt) schedule(static)
-  for (int j = m.r0 - 1; j <= m.r1; ++j) {
-    const double* __restrict e = m.eta.data();
-    const double* __restrict h = m.h.data();
-    const double* __restrict u = m.u.data();
-    const double* __restrict v = m.v.data();
-    const double* __restrict se = m.sye.data();
-    const double* __restrict sh = m.syh.data();
-    const double* __restrict su = m.syu.data();
-    const double* __restrict sv = m.syv.data();
-    double* __restrict fh = m.fyh.data();
-    double* __restrict fnL = m.fynL.data();
-    double* __restrict fnR = m.fynR.data();
-    double* __restrict ft = m.fyt.data();
-    const size_t k0 = m.P(0, j), k1 = m.P(m.nx - 1, j);
-    double smax = 0;
-#pragma omp simd reduction(max : smax)
-    for (size_t k = k0; k <= k1; ++k) {
-      const size_t r = k + NX;
-      double s;
-      face_flux(e[k] + 0.5 * se[k], h[k] + 0.5 * sh[k], v[k] + 0.5 * sv[k], u[k] + 0.5 * su[k], h[k],
-                0.5 * (se[k] - sh[k]), e[r] - 0.5 * se[r], h[r] - 0.5 * sh[r], v[r] - 0.5 * sv[r], u[r] - 0.5 * su[r],
-                h[r], -0.5 * (se[r] - sh[r]), 0.5 * (gn[k] + gn[r]), hmin, fh[k], fnL[k], fnR[k], ft[k], s);
-      smax = std::max(smax, s);
-    }
-    m.rowmax_y[j + 2] = smax;
-  }
-  double sx = 0, sy = 0;
-  for (int j = m.r0; j <= m.r1; ++j) sx = std::max(sx, m.rowmax_x[j + 2]);
-  for (int j = m.r0 - 1; j <= m.r1; ++j) sy = std::max(sy, m.rowmax_y[j + 2]);
-  lap(m.timing.faces);
-  // 5. boundary faces (exact Riemann solutions), in list order
-  if (env.n_edge_points() > 0) env.edge(t, m.elev.data(), m.evx.data(), m.evy.data());
-  double bs = 0;
-  for (size_t n = 0; n < d.faces.size(); ++n) {
-    const BoundaryFace& f = d.faces[n];
-    if (f.j < m.r0 || f.j > m.r1) continue;
-    const size_t c = m.bcell[n], fk = m.bface[n];
-    const double g = m.gn[c];
-    const double h = m.h[c];
-    const double sgn = f.side;
-    const double un = sgn * (f.dir == 0 ? m.u[c] : m.v[c]);
-    const double ut = f.dir == 0 ? m.v[c] : m.u[c];
-    double qo = 0, mo = 0, to = 0, hext = 0;
-    switch (f.kind) {
-      case FaceKind::wall: {
-        const double hs = wall_depth(h, un, g);
-        mo = 0.5 * g * hs * hs;
-        break;
-      }
-      case FaceKind::open: {
-        if (un >= 0) {
-          qo = h * un, mo = qo * un + 0.5 * g * h * h, to = qo * ut;
-        } else {
-          const double hs = wall_depth(h, un, g);
-          mo = 0.5 * g * hs * hs;
-        }
-        break;
-      }
-      case FaceKind::inflow: {
-        RiemannState r = exact_riemann(h, un, f.in_h, f.in_un, g);
-        hext = f.in_h;
-        qo = r.h * r.u, mo = qo * r.u + 0.5 * g * r.h * r.h, to = qo * (r.from_left ? ut : f.in_ut);
-        break;
-      }
-      case FaceKind::edge: {
-        const double b = f.crest;
-        // edge_a < 0: no sea outside (a free-fall edge of a validation tank).
-        const bool sea = f.edge_a >= 0;
-        const double ex = sea ? f.edge_w * m.elev[f.edge_a] + (1.0 - f.edge_w) * m.elev[f.edge_b] - b : -1.0;
-        const double vt = !sea ? 0.0
-                          : f.dir == 0 ? f.edge_w * m.evy[f.edge_a] + (1.0 - f.edge_w) * m.evy[f.edge_b]
-                                       : f.edge_w * m.evx[f.edge_a] + (1.0 - f.edge_w) * m.evx[f.edge_b];
-        // The water above the crest meets the sea reservoir (depth = exceedance, at rest
-        // normal to the edge): inflow by the dam-break analogy, or free fall into a dry ghost.
-        const double ho = std::max(0.0, h - b);
-        RiemannState r = exact_riemann(ho, un, std::max(0.0, ex), 0.0, g);
-        hext = std::max(0.0, ex);
-        qo = r.h * r.u, mo = qo * r.u + 0.5 * g * r.h * r.h, to = qo * (r.from_left ? ut : vt);
-        if (b > 0) {  // hydrostatic wall-face pressure on the bulwark below its top
-          const double hs = wall_depth(h, un, g);
-          const double mm = std::min(hs, b);
-          mo += g * (hs * mm - 0.5 * mm * mm);
-        }
-        break;
-      }
-    }
-    if (f.dir == 0) {
-      m.fxh[fk] = sgn * qo, m.fxnL[fk] = mo, m.fxnR[fk] = mo, m.fxt[fk] = sgn * to;
-    } else {
-      m.fyh[fk] = sgn * qo, m.fynL[fk] = mo, m.fynR[fk] = mo, m.fyt[fk] = sgn * to;
-    }
-    const double vol = qo * m.blen[n];
-    if (vol > 0) so.out += vol;
-    else so.in -= vol;
-    // Boundary wave speeds (the wall and edge states move at most at |un| + 2c).
-    bs = std::max(bs, std::max(std::abs(un), std::abs(f.in_un)) + 2.0 * std::sqrt(g * std::max(h, hext)));
-  }
-  // Boundary faces: their states move at most at |un| + 2c; a cell may have two of them.
-  so.rate = std::max(sx / d.dx + sy / d.dy, bs * (1.0 / d.dx + 1.0 / d.dy));
-  lap(m.timing.boundary);
-  return so;
-}
-
-// u_out = a * u_base + b * (u + dt L(u)) for the active rows; returns the clipped volume.
-static double update(Solver::Impl& m, const Domain& d, const Params& p, double dt, bool second) {
-  const double tc = thread_cpu();
-  const int NX = m.NX;
-  const double rx = dt / d.dx, ry = dt / d.dy;
-  const Field& F = m.F;
-  const double c0x = F.c0.x(), c0y = F.c0.y();
-  const double M00 = F.M(0, 0), M01 = F.M(0, 1), M02 = F.M(0, 2), M10 = F.M(1, 0), M11 = F.M(1, 1),
-               M12 = F.M(1, 2);
-  const double wz2 = 2.0 * F.omega.z();
-  const double axr = m.ax_ref, ayr = m.ay_ref;
-  const double hmin = p.h_min;
-#pragma omp parallel for num_threads(m.nt) schedule(static)
-  for (int j = m.r0; j <= m.r1; ++j) {
-    const size_t k0 = m.P(0, j), k1 = m.P(m.nx - 1, j);
-    const double* __restrict fl = m.fl.data();
-    const double* __restrict fxh = m.fxh.data();
-    const double* __restrict fxnL = m.fxnL.data();
-    const double* __restrict fxnR = m.fxnR.data();
-    const double* __restrict fxt = m.fxt.data();
-    const double* __restrict fyh = m.fyh.data();
-    const double* __restrict fynL = m.fynL.data();
-    const double* __restrict fynR = m.fynR.data();
-    const double* __restrict fyt = m.fyt.data();
-    const double* __restrict xc = m.xc.data();
-    const double* __restrict yc = m.yc.data();
-    const double* __restrict zb = m.zb.data();
-    const double* __restrict u = m.u.data();
-    const double* __restrict v = m.v.data();
-    const double* __restrict h0 = m.h0.data();
-    const double* __restrict hu0 = m.hu0.data();
-    const double* __restrict hv0 = m.hv0.data();
-    double* __restrict h = m.h.data();
-    double* __restrict hu = m.hu.data();
-    double* __restrict hv = m.hv.data();
-    double clip = 0;
-#pragma omp simd reduction(+ : clip)
-    for (size_t k = k0; k <= k1; ++k) {
-      const double dh = rx * (fxh[k] - fxh[k - 1]) + ry * (fyh[k] - fyh[k - NX]);
-      const double ax = c0x + M00 * xc[k] + M01 * yc[k] + M02 * zb[k] - axr;
-      const double ay = c0y + M10 * xc[k] + M11 * yc[k] + M12 * zb[k] - ayr;
-      const double su = h[k] * (ax + wz2 * v[k]);
-      const double sv = h[k] * (ay - wz2 * u[k]);
-      const double dhu = (rx * (fxnR[k - 1] - fxnL[k]) + ry * (fyt[k - NX] - fyt[k])) + dt * su;
-      const double dhv = (rx * (fxt[k - 1] - fxt[k]) + ry * (fynR[k - NX] - fynL[k])) + dt * sv;
-      double hn = h[k] - dh, hun = hu[k] + dhu, hvn = hv[k] + dhv;
-      if (second) {
-        hn = 0.5 * (h0[k] + hn), hun = 0.5 * (hu0[k] + hun), hvn = 0.5 * (hv0[k] + hvn);
-      }
-      hn *= fl[k], hun *= fl[k], hvn *= fl[k];
-      clip += hn < 0.0 ? -hn : 0.0;
-      hn = std::max(hn, 0.0);
-      const bool moving = hn > hmin;
-      h[k] = hn;
-      hu[k] = moving ? hun : 0.0;
-      hv[k] = moving ? hvn : 0.0;
-    }
-    m.rowbuf[j + 2] = clip;
-  }
-  double c = 0;
-  for (int j = m.r0; j <= m.r1; ++j) c += m.rowbuf[j + 2];
-  m.timing.update += thread_cpu() - tc;
-  return c * d.dx * d.dy;
-}
-
 void Solver::advance_to(double T) {
   Impl& m = *m_;
   if (!(T > t_)) return;
+  const double tc0 = thread_cpu();
+  double t_other = 0;
   long steps = 0;
-  double dt_cap = 1e300;
   // Deck-edge faces where the sea may exceed the crest during [t, T] (relative elevation is
   // linear in time between motion samples, so both ends decide), and prescribed inflows.
-  int jin0 = m.ny, jin1 = -1;
+  int jin0 = m.ny, jin1 = -1, iin0 = m.nx, iin1 = -1;
+  auto add_in = [&](const BoundaryFace& f) {
+    jin0 = std::min(jin0, f.j), jin1 = std::max(jin1, f.j), iin0 = std::min(iin0, f.i), iin1 = std::max(iin1, f.i);
+  };
   if (env_.n_edge_points() > 0) {
     std::vector<double> ea(m.elev.size()), eb(m.elev.size()), dum(m.elev.size());
     env_.edge(t_, ea.data(), dum.data(), dum.data());
@@ -572,27 +848,17 @@ void Solver::advance_to(double T) {
       if (f.kind == FaceKind::edge && f.edge_a >= 0) {
         const double a = f.edge_w * ea[f.edge_a] + (1 - f.edge_w) * ea[f.edge_b] - f.crest;
         const double b = f.edge_w * eb[f.edge_a] + (1 - f.edge_w) * eb[f.edge_b] - f.crest;
-        if (a > 0 || b > 0) jin0 = std::min(jin0, f.j), jin1 = std::max(jin1, f.j);
+        if (a > 0 || b > 0) add_in(f);
       }
   }
   for (const auto& f : d_.faces)
-    if (f.kind == FaceKind::inflow && f.in_h > 0) jin0 = std::min(jin0, f.j), jin1 = std::max(jin1, f.j);
+    if (f.kind == FaceKind::inflow && (f.in_h > 0 || f.in_un != 0)) add_in(f);
   const bool inflow_possible = jin1 >= 0;
-  // Rows of boundary faces that can bring water in whatever the deck holds.
+  if (!m.wet_valid) scan_wet(m);
+  t_other += thread_cpu() - tc0;
   while (t_ < T) {
-    // Active rows: rows holding water, widened by the stencil and the distance water can
-    // travel in one step (< 1 cell per stage), plus rows where inflow is possible.
-    int jmin = m.ny, jmax = -1;
-    double hmax = 0;
-    for (int j = 0; j < m.ny; ++j) {
-      const double* h = m.h.data() + m.P(0, j);
-      double mx = 0;
-      for (int i = 0; i < m.nx; ++i) mx = std::max(mx, h[i]);
-      if (mx > 0) jmin = std::min(jmin, j), jmax = std::max(jmax, j);
-      hmax = std::max(hmax, mx);
-    }
-    if (inflow_possible) jmin = std::min(jmin, jin0), jmax = std::max(jmax, jin1);
-    if (!inflow_possible && hmax > 0 && hmax < p_.h_min && p_.drain_film) {
+    const double tc = thread_cpu();
+    if (!inflow_possible && m.hmax > 0 && m.hmax < p_.h_min && p_.drain_film) {
       // Only a film thinner than h_min is left (it carries no momentum and would drain over
       // the edges forever): it is removed and booked as drained film, so the deck is dry and
       // costs nothing until water comes again.
@@ -600,45 +866,60 @@ void Solver::advance_to(double T) {
       std::fill(m.h.begin(), m.h.end(), 0.0);
       std::fill(m.hu.begin(), m.hu.end(), 0.0);
       std::fill(m.hv.begin(), m.hv.end(), 0.0);
-      jmax = -1;
+      m.wj1 = -1, m.wi1 = -1, m.hmax = 0;
     }
+    // Active box: cells holding water, widened by the stencil and the distance water can
+    // travel in one step (< 1 cell per stage), plus the faces where inflow is possible.
+    int jmin = m.wj0, jmax = m.wj1, imin = m.wi0, imax = m.wi1;
+    if (jmax < 0) jmin = m.ny, imin = m.nx, imax = -1;
+    if (inflow_possible)
+      jmin = std::min(jmin, jin0), jmax = std::max(jmax, jin1), imin = std::min(imin, iin0), imax = std::max(imax, iin1);
     if (jmax < 0) {  // dry deck and nothing can come in: nothing to compute
       stats_.skipped_dry = true;
       t_ = T;
       break;
     }
     m.r0 = std::max(0, jmin - 3), m.r1 = std::min(m.ny - 1, jmax + 3);
-    const size_t a0 = m.P(-2, m.r0), a1 = m.P(m.nx + 1, m.r1) + 1;
-    std::copy(m.h.begin() + a0, m.h.begin() + a1, m.h0.begin() + a0);
-    std::copy(m.hu.begin() + a0, m.hu.begin() + a1, m.hu0.begin() + a0);
-    std::copy(m.hv.begin() + a0, m.hv.begin() + a1, m.hv0.begin() + a0);
-    StageOut s1 = compute_fluxes(m, d_, p_, env_, t_);
-    double dtc = s1.rate > 0 ? p_.cfl / s1.rate : (T - t_);
-    dtc = std::min(dtc, dt_cap);
-    const double rem = T - t_;
-    const double nsteps = std::ceil(rem / dtc * (1.0 - 1e-12));
-    if (!(nsteps < 1e12)) throw NumericalFailure(fmt::format("deckflow: time step collapsed at t = {} s", t_));
-    const bool last = nsteps <= 1.0;
-    const double dt = last ? rem : rem / nsteps;
-    double clip = update(m, d_, p_, dt, false);
-    StageOut s2 = compute_fluxes(m, d_, p_, env_, t_ + dt);
-    if (dt * s2.rate > p_.cfl_max) {  // stage 2 too fast for positivity: redo with a shorter step
-      std::copy(m.h0.begin() + a0, m.h0.begin() + a1, m.h.begin() + a0);
-      std::copy(m.hu0.begin() + a0, m.hu0.begin() + a1, m.hu.begin() + a0);
-      std::copy(m.hv0.begin() + a0, m.hv0.begin() + a1, m.hv.begin() + a0);
+    m.c0 = std::max(0, imin - 3), m.c1 = std::min(m.nx - 1, imax + 3);
+    t_other += thread_cpu() - tc;
+    StageOut s1 = stage(m, d_, p_, env_, t_, false, 0.0);
+    double dt_cap = 1e300;
+    StageOut s2;
+    double dt = 0;
+    bool last = false;
+    for (;;) {  // stage 2; redone with a shorter step while it is too fast for positivity
+      double dtc = s1.rate > 0 ? p_.cfl / s1.rate : (T - t_);
+      dtc = std::min(dtc, dt_cap);
+      const double rem = T - t_;
+      const double nsteps = std::ceil(rem / dtc * (1.0 - 1e-12));
+      if (!(nsteps < 1e12)) throw NumericalFailure(fmt::format("deckflow: time step collapsed at t = {} s", t_));
+      last = nsteps <= 1.0;
+      dt = last ? rem : rem / nsteps;
+      clear_spare(m);
+      s2 = stage(m, d_, p_, env_, t_ + dt, true, dt);
+      if (!(dt * s2.rate > p_.cfl_max)) break;
       dt_cap = p_.cfl / s2.rate;
       if (++steps > p_.max_substeps)
         throw NumericalFailure(fmt::format(
             "deckflow: CFL limit cannot be met: more than {} sub-steps between t = {} s and {} s (dt = {:.3g} s); "
             "raise numerics.max_substeps or coarsen the grid",
             p_.max_substeps, t_, T, dt_cap));
-      continue;
     }
-    clip += update(m, d_, p_, dt, true);
-    dt_cap = 1e300;
+    const double tc2 = thread_cpu();
+    m.h.swap(m.hs), m.hu.swap(m.hus), m.hv.swap(m.hvs);
+    // The old state is zero outside the box (the box holds all its water): so is the spare.
+    m.sr0 = m.r0, m.sr1 = m.r1, m.sc0 = m.c0, m.sc1 = m.c1;
+    if (!std::isfinite(s2.hsum)) throw NumericalFailure(fmt::format("deckflow: depth is not finite at t = {} s", t_));
+    m.wj0 = m.ny, m.wj1 = -1, m.wi0 = m.nx, m.wi1 = -1;
+    for (int j = m.r0; j <= m.r1; ++j)
+      if (m.row_i1[size_t(j + 2)] >= 0) {
+        m.wj0 = std::min(m.wj0, j), m.wj1 = std::max(m.wj1, j);
+        m.wi0 = std::min(m.wi0, m.row_i0[size_t(j + 2)]), m.wi1 = std::max(m.wi1, m.row_i1[size_t(j + 2)]);
+      }
+    m.hmax = s2.hmax;
     inflow_ += 0.5 * dt * (s1.in + s2.in);
     outflow_ += 0.5 * dt * (s1.out + s2.out);
-    clipped_ += clip;
+    clipped_ += s2.clip * d_.dx * d_.dy;
     stats_.min_gn = std::min(stats_.min_gn, std::min(s1.min_gn, s2.min_gn));
     if (std::min(s1.min_gn, s2.min_gn) <= 0) stats_.gn_nonpositive = true;
     t_ = last ? T : t_ + dt;
@@ -648,8 +929,10 @@ void Solver::advance_to(double T) {
           "deckflow: CFL limit cannot be met: more than {} sub-steps between t = {} s and {} s (dt = {:.3g} s); "
           "raise numerics.max_substeps or coarsen the grid",
           p_.max_substeps, t_, T, dt));
-    loads_update();
+    t_other += thread_cpu() - tc2;
+    loads_update(m.r0, m.r1, m.c0, m.c1);
   }
+  m.timing.other += t_other;
 }
 
 void Solver::deck_forces_now(std::vector<double>& force) const {
@@ -657,65 +940,99 @@ void Solver::deck_forces_now(std::vector<double>& force) const {
   Field F = env_.field(t_);
   force.assign(deck_cells_.size(), 0.0);
   const double A = d_.dx * d_.dy;
-  if (m.pcell.empty())
-    for (int c : deck_cells_) m.pcell.push_back(m.P(c % d_.nx, c / d_.nx));
   for (size_t n = 0; n < deck_cells_.size(); ++n) {
-    const size_t k = m.pcell[n];
+    const int i = deck_cells_[n] % d_.nx, j = deck_cells_[n] / d_.nx;
+    const size_t k = m.P(i, j);
     const double h = m.h[k];
     if (h <= 0) continue;
     const double uu = h > p_.h_min ? m.hu[k] / h : 0, vv = h > p_.h_min ? m.hv[k] / h : 0;
-    const double gz = F.c0.z() + F.M(2, 0) * m.xc[k] + F.M(2, 1) * m.yc[k] + F.M(2, 2) * m.zb[k];
+    const double gz = F.c0.z() + F.M(2, 0) * m.xcol[size_t(i + 2)] + F.M(2, 1) * m.ycol[size_t(j + 2)] + F.M(2, 2) * m.zb[k];
     const double gn = -gz + 2.0 * (F.omega.x() * vv - F.omega.y() * uu);
     force[n] = d_.rho * std::max(gn, 0.0) * h * A;  // g_n <= 0: the water is not pressed on the deck
   }
 }
+
+namespace {
+// Load of the wall-face state of boundary face n on its panel (N) and its wetted area (m^2).
+inline void wall_face_load(const Impl& m, const Domain& d, const Params& p, const Field& F, size_t n, double& force,
+                           double& wetted) {
+  const BoundaryFace& f = d.faces[n];
+  const size_t c = m.bcell[n];
+  const double h = m.h[c];
+  force = wetted = 0;
+  if (h <= 0) return;
+  const double uu = h > p.h_min ? m.hu[c] / h : 0, vv = h > p.h_min ? m.hv[c] / h : 0;
+  const double gz = F.c0.z() + F.M(2, 0) * m.xcol[size_t(f.i + 2)] + F.M(2, 1) * m.ycol[size_t(f.j + 2)] + F.M(2, 2) * m.zb[c];
+  const double gnr = -gz + 2.0 * (F.omega.x() * vv - F.omega.y() * uu);
+  const double g = std::max(gnr, p.gn_floor);
+  const double un = f.side * (f.dir == 0 ? uu : vv);
+  // The solver's own wall-face state: depth h* of the Riemann problem against the wall.
+  const double hs = wall_depth(h, un, g);
+  const double mm = std::min(hs, f.crest);
+  const double len = m.blen[n];
+  force = d.rho * std::max(gnr, 0.0) * (hs * mm - 0.5 * mm * mm) * len;
+  wetted = mm * len;
+}
+}  // namespace
 
 void Solver::wall_forces_now(std::vector<double>& force, std::vector<double>& wetted) const {
   const Impl& m = *m_;
   Field F = env_.field(t_);
   force.assign(d_.wall_panels.size(), 0.0);
   wetted.assign(d_.wall_panels.size(), 0.0);
-  for (size_t n = 0; n < d_.faces.size(); ++n) {
-    const BoundaryFace& f = d_.faces[n];
-    if (f.panel < 0) continue;
-    const size_t c = m.bcell[n];
-    const double h = m.h[c];
-    if (h <= 0) continue;
-    const double uu = h > p_.h_min ? m.hu[c] / h : 0, vv = h > p_.h_min ? m.hv[c] / h : 0;
-    const double gz = F.c0.z() + F.M(2, 0) * m.xc[c] + F.M(2, 1) * m.yc[c] + F.M(2, 2) * m.zb[c];
-    const double gnr = -gz + 2.0 * (F.omega.x() * vv - F.omega.y() * uu);
-    const double g = std::max(gnr, p_.gn_floor);
-    const double un = f.side * (f.dir == 0 ? uu : vv);
-    // The solver's own wall-face state: depth h* of the Riemann problem against the wall.
-    const double hs = wall_depth(h, un, g);
-    const double mm = std::min(hs, f.crest);
-    const double len = m.blen[n];
-    force[f.panel] += d_.rho * std::max(gnr, 0.0) * (hs * mm - 0.5 * mm * mm) * len;
-    wetted[f.panel] += mm * len;
-  }
+  for (int j = 0; j < d_.ny; ++j)
+    for (int e = m.crow_s[size_t(j)]; e < m.crow_s[size_t(j) + 1]; ++e) {
+      const size_t n = size_t(m.crow[size_t(e)]);
+      if (d_.faces[n].panel < 0) continue;
+      double f, w;
+      wall_face_load(m, d_, p_, F, n, f, w);
+      force[size_t(d_.faces[n].panel)] += f, wetted[size_t(d_.faces[n].panel)] += w;
+    }
 }
 
 const Timing& Solver::timing() const { return m_->timing; }
 
-void Solver::loads_update() {
+// Interval maxima of the loads of the current state, over the cells of rows r0..r1 and
+// columns c0..c1 (outside them the deck is dry: no load).
+void Solver::loads_update(int r0, int r1, int c0, int c1) {
+  Impl& m = *m_;
   const double tc = thread_cpu();
-  std::vector<double>& fd = m_->load_d;
-  std::vector<double>& fw = m_->load_w;
-  std::vector<double>& ww = m_->load_ww;
-  deck_forces_now(fd);
-  wall_forces_now(fw, ww);
-  for (size_t n = 0; n < fd.size(); ++n) deck_fmax_[n] = std::max(deck_fmax_[n], fd[n]);
-  for (size_t n = 0; n < fw.size(); ++n)
-    if (fw[n] > wall_fmax_[n]) wall_fmax_[n] = fw[n], wall_wet_[n] = ww[n];
-  double hm = 0;
-  for (int j = 0; j < d_.ny; ++j) {
-    const double* h = m_->h.data() + m_->P(0, j);
-    for (int i = 0; i < d_.nx; ++i) hm = std::max(hm, h[i]);
+  const Field F = env_.field(t_);
+  const double A = d_.dx * d_.dy;
+  for (int j = r0; j <= r1; ++j) {
+    const double y = m.ycol[size_t(j + 2)];
+    for (int i = c0; i <= c1; ++i) {
+      const size_t k = m.P(i, j);
+      const double h = m.h[k];
+      if (h <= 0) continue;
+      const double uu = h > p_.h_min ? m.hu[k] / h : 0, vv = h > p_.h_min ? m.hv[k] / h : 0;
+      const double gz = F.c0.z() + F.M(2, 0) * m.xcol[size_t(i + 2)] + F.M(2, 1) * y + F.M(2, 2) * m.zb[k];
+      const double gn = -gz + 2.0 * (F.omega.x() * vv - F.omega.y() * uu);
+      const double fd = d_.rho * std::max(gn, 0.0) * h * A;  // as deck_forces_now()
+      double& mx = deck_fmax_[size_t(m.panel_of[k])];
+      mx = std::max(mx, fd);
+    }
   }
-  if (!std::isfinite(hm)) throw NumericalFailure(fmt::format("deckflow: depth is not finite at t = {} s", t_));
-  stats_.max_depth = std::max(stats_.max_depth, hm);
-  if (hm > p_.h_valid_max) stats_.depth_exceeded = true;
-  m_->timing.loads += thread_cpu() - tc;
+  if (!d_.wall_panels.empty()) {
+    std::vector<double>& fw = m.load_w;
+    std::vector<double>& ww = m.load_ww;
+    fw.assign(d_.wall_panels.size(), 0.0);
+    ww.assign(d_.wall_panels.size(), 0.0);
+    for (int j = r0; j <= r1; ++j)
+      for (int e = m.crow_s[size_t(j)]; e < m.crow_s[size_t(j) + 1]; ++e) {
+        const size_t n = size_t(m.crow[size_t(e)]);
+        const BoundaryFace& f = d_.faces[n];
+        if (f.panel < 0 || f.i < c0 || f.i > c1) continue;
+        double fo, wo;
+        wall_face_load(m, d_, p_, F, n, fo, wo);
+        fw[size_t(f.panel)] += fo, ww[size_t(f.panel)] += wo;
+      }
+    for (size_t n = 0; n < fw.size(); ++n)
+      if (fw[n] > wall_fmax_[n]) wall_fmax_[n] = fw[n], wall_wet_[n] = ww[n];
+  }
+  stats_.max_depth = std::max(stats_.max_depth, m.hmax);
+  if (m.hmax > p_.h_valid_max) stats_.depth_exceeded = true;
+  m.timing.loads += thread_cpu() - tc;
 }
 
 void Solver::reset_interval(bool include_current) {
@@ -723,7 +1040,12 @@ void Solver::reset_interval(bool include_current) {
   std::fill(deck_fmax_.begin(), deck_fmax_.end(), 0.0);
   std::fill(wall_fmax_.begin(), wall_fmax_.end(), 0.0);
   std::fill(wall_wet_.begin(), wall_wet_.end(), 0.0);
-  if (include_current) loads_update();
+  if (include_current) {
+    Impl& m = *m_;
+    if (!m.wet_valid) scan_wet(m);
+    if (!std::isfinite(m.hmax)) throw NumericalFailure(fmt::format("deckflow: depth is not finite at t = {} s", t_));
+    loads_update(0, d_.ny - 1, 0, d_.nx - 1);
+  }
 }
 
 }  // namespace gw::deckflow

@@ -113,9 +113,11 @@ struct IntervalStats {
   bool skipped_dry = false;    // at least part of the interval was skipped (no water, no inflow)
 };
 
-// CPU seconds of the calling thread per phase (diagnostics printed by bench/deckflow.cpp).
+// CPU seconds of the calling thread per phase (diagnostics printed by bench/deckflow.cpp):
+// the fused row sweeps (primitives, slopes, faces, update), the boundary faces, the load
+// maxima, and the step control (active box, budget).
 struct Timing {
-  double primitives = 0, slopes = 0, faces = 0, boundary = 0, update = 0, loads = 0;
+  double sweep = 0, boundary = 0, loads = 0, other = 0;
 };
 
 class Solver {
@@ -182,7 +184,7 @@ class Solver {
   std::vector<int> deck_cells_;
   std::vector<double> deck_fmax_, wall_fmax_, wall_wet_;
   IntervalStats stats_;
-  void loads_update();
+  void loads_update(int r0, int r1, int c0, int c1);  // over the cells of that box
 };
 
 }  // namespace gw::deckflow
