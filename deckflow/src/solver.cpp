@@ -89,7 +89,7 @@ inline void face_flux(double etaL, double hL, double unL, double utL, double hcL
   const double SLSR = SL * SR;
   const double fh_hll = ((SR * qL - SL * qR) + SLSR * (hRs - hLs)) * inv;
   const double fn_hll = ((SR * FnL - SL * FnR) + SLSR * (qR - qL)) * inv;
-  const bool any = hLs > 0.0 || hRs > 0.0;
+  const bool any = hLs + hRs > 0.0;  // both >= 0; `||` of two masks stops GCC 12's vectoriser
   const double fh0 = SL >= 0.0 ? qL : (SR <= 0.0 ? qR : fh_hll);
   const double fn0 = SL >= 0.0 ? FnL : (SR <= 0.0 ? FnR : fn_hll);
   fh = any ? fh0 : 0.0;
@@ -331,8 +331,14 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
   const double* __restrict xc = m.xcol.data() + (off + 2);
   double sx = 0, sy = 0;
 
+  // Each lambda copies the scalars it uses: a captured reference inside the loop stops the
+  // vectoriser ("no vectype"), and then sqrt and the divisions run scalar.
   auto prim_row = [&](int j) {
+    const Forcing f = fc;
+    const double hm = hmin, dtl = dt;
+    const int n = nq, a0 = qa, a1 = qb;
     const int s = (j + 8) & 3;
+    const double* __restrict X = xc;
     const size_t g = m.P(off, j);
     const double* __restrict h0 = m.h.data() + g;
     const double* __restrict hu0 = m.hu.data() + g;
@@ -355,24 +361,25 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
       const double* __restrict lhv = m.lhv.data() + g;
       const bool rowin = j >= m.r0 && j <= m.r1;
 #pragma omp simd reduction(min : mn) reduction(+ : cl)
-      for (int q = 0; q < nq; ++q) {
-        const double a = rowin && q >= qa && q <= qb ? dt : 0.0;
+      for (int q = 0; q < n; ++q) {
+        const double a = rowin && q >= a0 && q <= a1 ? dtl : 0.0;
         double hh, hhu, hhv, c;
-        stage1_state(h0[q], hu0[q], hv0[q], lh[q], lhu[q], lhv[q], fl[q], a, hmin, hh, hhu, hhv, c);
+        stage1_state(h0[q], hu0[q], hv0[q], lh[q], lhu[q], lhv[q], fl[q], a, hm, hh, hhu, hhv, c);
         cl += c;
         H[q] = hh, HU[q] = hhu, HV[q] = hhv;
         double uu, vv, ww, gg, gr, ee;
-        primitives(hh, hhu, hhv, xc[q], y, zb[q], fc, uu, vv, ww, gg, gr, ee);
+        primitives(hh, hhu, hhv, X[q], y, zb[q], f, uu, vv, ww, gg, gr, ee);
         U[q] = uu, V[q] = vv, Wt[q] = ww, G[q] = gg, E[q] = ee;
         mn = std::min(mn, hh > 0.0 ? gr : 1e300);
       }
     } else {
+      (void)hm, (void)dtl, (void)a0, (void)a1;
 #pragma omp simd reduction(min : mn)
-      for (int q = 0; q < nq; ++q) {
+      for (int q = 0; q < n; ++q) {
         const double hh = h0[q], hhu = hu0[q], hhv = hv0[q];
         H[q] = hh, HU[q] = hhu, HV[q] = hhv;
         double uu, vv, ww, gg, gr, ee;
-        primitives(hh, hhu, hhv, xc[q], y, zb[q], fc, uu, vv, ww, gg, gr, ee);
+        primitives(hh, hhu, hhv, X[q], y, zb[q], f, uu, vv, ww, gg, gr, ee);
         U[q] = uu, V[q] = vv, Wt[q] = ww, G[q] = gg, E[q] = ee;
         mn = std::min(mn, hh > 0.0 ? gr : 1e300);
       }
@@ -384,6 +391,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
   };
 
   auto slope_y = [&](int j) {
+    const int q0 = qa, q1 = qb;
     const int a = (j + 7) & 3, b = (j + 8) & 3, c = (j + 9) & 3, s = (j + 8) & 1;
     const double* __restrict wa = B.w[a];
     const double* __restrict wb = B.w[b];
@@ -405,7 +413,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict su = B.su[s];
     double* __restrict sv = B.sv[s];
 #pragma omp simd
-    for (int q = qa; q <= qb; ++q) {
+    for (int q = q0; q <= q1; ++q) {
       const double o = wa[q] * wb[q] * wc[q];
       se[q] = o * lim<MC>(eb[q] - ea[q], ec[q] - eb[q]);
       sh[q] = o * lim<MC>(hb[q] - ha[q], hc[q] - hb[q]);
@@ -416,6 +424,8 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
 
   // y-faces between rows jf and jf + 1.
   auto face_y = [&](int jf) {
+    const double hm = hmin;
+    const int q0 = qa, q1 = qb;
     const int a = (jf + 8) & 3, b = (jf + 9) & 3, sa = (jf + 8) & 1, sb = (jf + 9) & 1;
     const double* __restrict e = B.eta[a];
     const double* __restrict h = B.h[a];
@@ -441,11 +451,11 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict ft = B.yft[sa];
     double smax = 0;
 #pragma omp simd reduction(max : smax)
-    for (int q = qa; q <= qb; ++q) {
+    for (int q = q0; q <= q1; ++q) {
       double s;
       face_flux(e[q] + 0.5 * se[q], h[q] + 0.5 * sh[q], v[q] + 0.5 * sv[q], u[q] + 0.5 * su[q], h[q],
                 0.5 * (se[q] - sh[q]), er[q] - 0.5 * ser[q], hr[q] - 0.5 * shr[q], vr[q] - 0.5 * svr[q],
-                ur[q] - 0.5 * sur[q], hr[q], -0.5 * (ser[q] - shr[q]), 0.5 * (g[q] + gr[q]), hmin, fh[q], fnL[q],
+                ur[q] - 0.5 * sur[q], hr[q], -0.5 * (ser[q] - shr[q]), 0.5 * (g[q] + gr[q]), hm, fh[q], fnL[q],
                 fnR[q], ft[q], s);
       smax = std::max(smax, s);
     }
@@ -460,6 +470,8 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
   };
 
   auto faces_x = [&](int j) {
+    const double hm = hmin;
+    const int n = nq;
     const int a = (j + 8) & 3;
     const double* __restrict e = B.eta[a];
     const double* __restrict h = B.h[a];
@@ -473,7 +485,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict sv = B.xv;
     if constexpr (MUSCL) {
 #pragma omp simd
-      for (int q = 1; q <= nq - 2; ++q) {
+      for (int q = 1; q <= n - 2; ++q) {
         const double o = w[q - 1] * w[q] * w[q + 1];
         se[q] = o * lim<MC>(e[q] - e[q - 1], e[q + 1] - e[q]);
         sh[q] = o * lim<MC>(h[q] - h[q - 1], h[q + 1] - h[q]);
@@ -487,12 +499,12 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict ft = B.xft;
     double smax = 0;
 #pragma omp simd reduction(max : smax)
-    for (int q = 1; q <= nq - 3; ++q) {
+    for (int q = 1; q <= n - 3; ++q) {
       const int r = q + 1;
       double s;
       face_flux(e[q] + 0.5 * se[q], h[q] + 0.5 * sh[q], u[q] + 0.5 * su[q], v[q] + 0.5 * sv[q], h[q],
                 0.5 * (se[q] - sh[q]), e[r] - 0.5 * se[r], h[r] - 0.5 * sh[r], u[r] - 0.5 * su[r], v[r] - 0.5 * sv[r],
-                h[r], -0.5 * (se[r] - sh[r]), 0.5 * (g[q] + g[r]), hmin, fh[q], fnL[q], fnR[q], ft[q], s);
+                h[r], -0.5 * (se[r] - sh[r]), 0.5 * (g[q] + g[r]), hm, fh[q], fnL[q], fnR[q], ft[q], s);
       smax = std::max(smax, s);
     }
     sx = std::max(sx, smax);
@@ -506,7 +518,11 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
   };
 
   auto update = [&](int j) {
+    const Forcing f = fc;
+    const double hm = hmin, dtl = dt, ix = idx, iy = idy;
+    const int q0 = qa, q1 = qb, of = off;
     const int a = (j + 8) & 3, lo = (j + 7) & 1, hi = (j + 8) & 1;
+    const double* __restrict X = xc;
     const size_t g = m.P(off, j);
     const double* __restrict fl = m.fl.data() + g;
     const double* __restrict zb = m.zb.data() + g;
@@ -526,20 +542,21 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     const double* __restrict ufnL = B.yfnL[hi];
     const double* __restrict uft = B.yft[hi];
     const double y = m.ycol[size_t(j + 2)];
-    const double ay0 = fc.c0y + fc.M11 * y - fc.ayr, ax0 = fc.c0x + fc.M01 * y - fc.axr;
+    const double ay0 = f.c0y + f.M11 * y - f.ayr, ax0 = f.c0x + f.M01 * y - f.axr;
     if constexpr (!S2) {
+      (void)hm, (void)dtl, (void)of;
       double* __restrict lh = m.lh.data() + g;
       double* __restrict lhu = m.lhu.data() + g;
       double* __restrict lhv = m.lhv.data() + g;
 #pragma omp simd
-      for (int q = qa; q <= qb; ++q) {
-        const double ax = ax0 + fc.M00 * xc[q] + fc.M02 * zb[q];
-        const double ay = ay0 + fc.M10 * xc[q] + fc.M12 * zb[q];
-        const double su = H[q] * (ax + fc.wz2 * V[q]);
-        const double sv = H[q] * (ay - fc.wz2 * U[q]);
-        lh[q] = -((xfh[q] - xfh[q - 1]) * idx + (ufh[q] - lfh[q]) * idy);
-        lhu[q] = ((xfnR[q - 1] - xfnL[q]) * idx + (lft[q] - uft[q]) * idy) + su;
-        lhv[q] = ((xft[q - 1] - xft[q]) * idx + (lfnR[q] - ufnL[q]) * idy) + sv;
+      for (int q = q0; q <= q1; ++q) {
+        const double ax = ax0 + f.M00 * X[q] + f.M02 * zb[q];
+        const double ay = ay0 + f.M10 * X[q] + f.M12 * zb[q];
+        const double su = H[q] * (ax + f.wz2 * V[q]);
+        const double sv = H[q] * (ay - f.wz2 * U[q]);
+        lh[q] = -((xfh[q] - xfh[q - 1]) * ix + (ufh[q] - lfh[q]) * iy);
+        lhu[q] = ((xfnR[q - 1] - xfnL[q]) * ix + (lft[q] - uft[q]) * iy) + su;
+        lhv[q] = ((xft[q - 1] - xft[q]) * ix + (lfnR[q] - ufnL[q]) * iy) + sv;
         (void)fl;
       }
     } else {
@@ -550,35 +567,35 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
       double* __restrict huo = m.hus.data() + g;
       double* __restrict hvo = m.hvs.data() + g;
       double clip = 0, hmx = 0, hsum = 0;
-      int i0 = 1 << 30, i1 = -1;
+      double i0 = 1e9, i1 = -1;  // wet columns, as doubles: int reductions next to double ones do not vectorise
 #pragma omp simd reduction(+ : clip, hsum) reduction(max : hmx, i1) reduction(min : i0)
-      for (int q = qa; q <= qb; ++q) {
-        const double ax = ax0 + fc.M00 * xc[q] + fc.M02 * zb[q];
-        const double ay = ay0 + fc.M10 * xc[q] + fc.M12 * zb[q];
-        const double su = H[q] * (ax + fc.wz2 * V[q]);
-        const double sv = H[q] * (ay - fc.wz2 * U[q]);
-        const double Lh = -((xfh[q] - xfh[q - 1]) * idx + (ufh[q] - lfh[q]) * idy);
-        const double Lhu = ((xfnR[q - 1] - xfnL[q]) * idx + (lft[q] - uft[q]) * idy) + su;
-        const double Lhv = ((xft[q - 1] - xft[q]) * idx + (lfnR[q] - ufnL[q]) * idy) + sv;
-        double hn = 0.5 * (h0[q] + (H[q] + dt * Lh)) * fl[q];
-        const double hun = 0.5 * (hu0[q] + (HU[q] + dt * Lhu)) * fl[q];
-        const double hvn = 0.5 * (hv0[q] + (HV[q] + dt * Lhv)) * fl[q];
+      for (int q = q0; q <= q1; ++q) {
+        const double ax = ax0 + f.M00 * X[q] + f.M02 * zb[q];
+        const double ay = ay0 + f.M10 * X[q] + f.M12 * zb[q];
+        const double su = H[q] * (ax + f.wz2 * V[q]);
+        const double sv = H[q] * (ay - f.wz2 * U[q]);
+        const double Lh = -((xfh[q] - xfh[q - 1]) * ix + (ufh[q] - lfh[q]) * iy);
+        const double Lhu = ((xfnR[q - 1] - xfnL[q]) * ix + (lft[q] - uft[q]) * iy) + su;
+        const double Lhv = ((xft[q - 1] - xft[q]) * ix + (lfnR[q] - ufnL[q]) * iy) + sv;
+        double hn = 0.5 * (h0[q] + (H[q] + dtl * Lh)) * fl[q];
+        const double hun = 0.5 * (hu0[q] + (HU[q] + dtl * Lhu)) * fl[q];
+        const double hvn = 0.5 * (hv0[q] + (HV[q] + dtl * Lhv)) * fl[q];
         clip += hn < 0.0 ? -hn : 0.0;
         hn = std::max(hn, 0.0);
-        const bool moving = hn > hmin;
+        const bool moving = hn > hm;
         ho[q] = hn;
         huo[q] = moving ? hun : 0.0;
         hvo[q] = moving ? hvn : 0.0;
         hmx = std::max(hmx, hn);
         hsum += hn;
-        i0 = std::min(i0, hn > 0.0 ? q : 1 << 30);
-        i1 = std::max(i1, hn > 0.0 ? q : -1);
+        i0 = std::min(i0, hn > 0.0 ? double(q) : 1e9);
+        i1 = std::max(i1, hn > 0.0 ? double(q) : -1.0);
       }
       m.row_clip2[size_t(j + 2)] = clip;
       m.row_hmax[size_t(j + 2)] = hmx;
       m.row_hsum[size_t(j + 2)] = hsum;
-      m.row_i0[size_t(j + 2)] = i1 >= 0 ? i0 + off : 1 << 30;
-      m.row_i1[size_t(j + 2)] = i1 >= 0 ? i1 + off : -1;
+      m.row_i0[size_t(j + 2)] = i1 >= 0 ? int(i0) + of : 1 << 30;
+      m.row_i1[size_t(j + 2)] = i1 >= 0 ? int(i1) + of : -1;
     }
   };
 
