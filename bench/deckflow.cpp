@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
 
 #include "gw/deckflow/deck.h"
 #include "gw/deckflow/scenario.h"
@@ -145,14 +146,18 @@ gw::DeckModel cg47_like_deck() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double duration = argc > 1 ? std::atof(argv[1]) : 1800.0;  // deck run, s
+  // bench_deckflow [deck run duration s, default 1800] [all | dam | dam1 (1 thread only) | deck]
+  const double duration = argc > 1 ? std::atof(argv[1]) : 1800.0;
+  const std::string what = argc > 2 ? argv[2] : "all";
   std::printf("deckflow benchmarks (2nd order MUSCL-MC + HLLC + hydrostatic reconstruction + SSP-RK2, double)\n");
   std::printf("OpenMP max threads: %d\n", omp_get_max_threads());
+  if (what != "deck")
   for (int n : {256, 1024}) {
     const double t_sim = n >= 1024 ? 0.3 : 1.0;
     dam_break(n, 1, t_sim);
-    dam_break(n, 2, t_sim);
+    if (what != "dam1") dam_break(n, 2, t_sim);
   }
+  if (what == "dam" || what == "dam1") return 0;
   const gw::DeckModel deck = cg47_like_deck();
   const double dt = 0.1;
   fs::path motion = deck_motion(deck, duration, dt);

@@ -567,8 +567,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
       double* __restrict huo = m.hus.data() + g;
       double* __restrict hvo = m.hvs.data() + g;
       double clip = 0, hmx = 0, hsum = 0;
-      double i0 = 1e9, i1 = -1;  // wet columns, as doubles: int reductions next to double ones do not vectorise
-#pragma omp simd reduction(+ : clip, hsum) reduction(max : hmx, i1) reduction(min : i0)
+#pragma omp simd reduction(+ : clip, hsum) reduction(max : hmx)
       for (int q = q0; q <= q1; ++q) {
         const double ax = ax0 + f.M00 * X[q] + f.M02 * zb[q];
         const double ay = ay0 + f.M10 * X[q] + f.M12 * zb[q];
@@ -588,14 +587,18 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
         hvo[q] = moving ? hvn : 0.0;
         hmx = std::max(hmx, hn);
         hsum += hn;
-        i0 = std::min(i0, hn > 0.0 ? double(q) : 1e9);
-        i1 = std::max(i1, hn > 0.0 ? double(q) : -1.0);
       }
       m.row_clip2[size_t(j + 2)] = clip;
       m.row_hmax[size_t(j + 2)] = hmx;
       m.row_hsum[size_t(j + 2)] = hsum;
-      m.row_i0[size_t(j + 2)] = i1 >= 0 ? int(i0) + of : 1 << 30;
-      m.row_i1[size_t(j + 2)] = i1 >= 0 ? int(i1) + of : -1;
+      // Wet columns of the row, scanned from both ends (a wide wet row costs two compares).
+      int i0 = q0, i1 = q1;
+      if (hmx > 0) {
+        while (!(ho[i0] > 0)) ++i0;
+        while (!(ho[i1] > 0)) --i1;
+      }
+      m.row_i0[size_t(j + 2)] = hmx > 0 ? i0 + of : 1 << 30;
+      m.row_i1[size_t(j + 2)] = hmx > 0 ? i1 + of : -1;
     }
   };
 
