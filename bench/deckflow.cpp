@@ -1,6 +1,7 @@
 // deckflow benchmarks (issue 4, "Speed"): second-order scheme throughput on a large dam break
 // at 1 and 2 threads, and a 30-minute deck run driven by a motion file. Prints figures only.
 #include <omp.h>
+#include <time.h>
 
 #include <chrono>
 #include <cmath>
@@ -143,6 +144,38 @@ gw::DeckModel cg47_like_deck() {
   return d;
 }
 
+// The deck-flow computation of run_deck() alone (no recording of fields and panel series):
+// the same grid, parameters and motion, advance_to() through every motion time. Returns the
+// wall time of the time loop.
+double deck_solver_only(const gw::DeckModel& deck, const fs::path& motion, long& substeps, Timing& timing, double& cpu) {
+  MotionInput mi = read_motion(motion);
+  DeckGridOptions go;
+  go.target_cells = 2500;
+  Domain dom = build_deck_domain(deck, mi, go);
+  Params p;
+  p.threads = 1;
+  p.h_valid_max = 0.55 * 16.0 * std::max(dom.dx, dom.dy) / (2 * gw::units::pi);  // as run_deck()
+  MotionEnvironment env(mi);
+  Solver s(dom, p, env);
+  s.set_time(mi.t.front());
+  std::vector<double> z(size_t(dom.nx) * dom.ny, 0.0);
+  s.set_state(z, z, z);
+  s.reset_interval(true);
+  const double t0 = now();
+  timespec c0, c1;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
+  for (size_t k = 1; k < mi.n_time(); ++k) {
+    s.reset_interval(false);
+    s.advance_to(mi.t[k]);
+  }
+  const double el = now() - t0;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
+  cpu = double(c1.tv_sec - c0.tv_sec) + 1e-9 * double(c1.tv_nsec - c0.tv_nsec);
+  substeps = s.total_substeps();
+  timing = s.timing();
+  return el;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -172,6 +205,16 @@ int main(int argc, char** argv) {
               duration, r.deck_cells, dt, el, r.substeps, r.max_volume, r.inflow, r.mass_error);
   std::printf("    time loop CPU %.2f s: sweeps %.3f, boundary faces %.3f, loads %.3f, step control %.3f\n", r.run_cpu_s,
               r.timing.sweep, r.timing.boundary, r.timing.loads, r.timing.other);
+  long subs = 0;
+  Timing ts;
+  double cpu = 0;
+  const double es = deck_solver_only(deck, motion, subs, ts, cpu);
+  std::printf("%.0f-s deck run, solver only (the same run without recording, 1 thread): %.2f s wall, %.2f s CPU (goal "
+              "<= 5 s for 1800 s), %ld sub-steps: %.1f us per sub-step, active box %.0f cells on average\n",
+              duration, es, cpu, subs, 1e6 * es / double(std::max(subs, 1L)), ts.box_cells / double(std::max(subs, 1L)));
+  std::printf("    main-thread CPU s: sweeps %.3f (%.1f M box-cell updates/s), boundary faces %.3f, loads %.3f, step "
+              "control %.3f\n",
+              ts.sweep, ts.box_cells / ts.sweep / 1e6, ts.boundary, ts.loads, ts.other);
   fs::path out = fs::temp_directory_path() / "gw_bench_deckflow.h5";
   o.out = out;
   o.field_every = 10;

@@ -139,6 +139,10 @@ inline void stage1_state(double h0, double hu0, double hv0, double lh, double lh
   hv = moving ? hvn : 0.0;
 }
 
+// Trip counts rounded up to whole 8-lane vectors: the extra lanes work on spare buffer entries
+// and are not used, which is cheaper than the scalar remainder of short rows.
+inline int r8(int n) { return (n + 7) & ~7; }
+
 template <bool MC>
 inline double lim(double a, double b) {
   if constexpr (MC) return mclim(a, b);
@@ -153,10 +157,14 @@ struct RowBuf {
   double *se[2], *sh[2], *su[2], *sv[2];
   double *yfh[2], *yfnL[2], *yfnR[2], *yft[2];
   double *xe, *xh, *xu, *xv, *xfh, *xfnL, *xfnR, *xft;
+  double *sm, *gr;  // face speeds and raw g_n of one row, reduced over the real range
   void init(int width) {
-    const size_t W = (size_t(width) + 15) / 8 * 8;
-    mem.assign(56 * W + 8, 0.0);  // slopes stay 0 for first order
+    // Rows of a multiple of 8 doubles on 64-byte boundaries; 32 spare entries for the loops
+    // rounded up to whole vectors.
+    const size_t W = (size_t(width) + 32 + 7) / 8 * 8;
+    mem.assign(58 * W + 8, 0.0);  // slopes stay 0 for first order
     double* p = mem.data();
+    while (reinterpret_cast<uintptr_t>(p) % 64 != 0) ++p;
     auto take = [&]() {
       double* r = p;
       p += W;
@@ -171,6 +179,7 @@ struct RowBuf {
       yfh[s] = take(), yfnL[s] = take(), yfnR[s] = take(), yft[s] = take();
     }
     xe = take(), xh = take(), xu = take(), xv = take(), xfh = take(), xfnL = take(), xfnR = take(), xft = take();
+    sm = take(), gr = take();
   }
 };
 
@@ -257,6 +266,14 @@ void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, 
       const size_t c = m.bcell[size_t(n)];
       double h = m.h[c], hu = m.hu[c], hv = m.hv[c], cl;
       if (s2) stage1_state(m.h[c], m.hu[c], m.hv[c], m.lh[c], m.lhu[c], m.lhv[c], m.fl[c], dt, fc.hmin, h, hu, hv, cl);
+      // A dry cell on a wall, open or dry-ghost edge face exchanges nothing (all terms vanish).
+      const bool sea_in = f.kind == FaceKind::inflow ||
+                          (f.kind == FaceKind::edge && f.edge_a >= 0 &&
+                           f.edge_w * m.elev[f.edge_a] + (1.0 - f.edge_w) * m.elev[f.edge_b] - f.crest > 0.0);
+      if (h <= 0.0 && !sea_in) {
+        m.bq[size_t(n)] = m.bm[size_t(n)] = m.bt[size_t(n)] = 0.0;
+        continue;
+      }
       double uu, vv, ww, g, gr, ee;
       primitives(h, hu, hv, m.xcol[size_t(f.i + 2)], m.ycol[size_t(f.j + 2)], m.zb[c], fc, uu, vv, ww, g, gr, ee);
       const double sgn = f.side;
@@ -353,6 +370,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict Wt = B.w[s];
     double* __restrict G = B.gn[s];
     double* __restrict E = B.eta[s];
+    double* __restrict GR = B.gr;
     const double y = m.ycol[size_t(j + 2)];
     double mn = 1e300, cl = 0;
     if constexpr (S2) {
@@ -360,8 +378,8 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
       const double* __restrict lhu = m.lhu.data() + g;
       const double* __restrict lhv = m.lhv.data() + g;
       const bool rowin = j >= m.r0 && j <= m.r1;
-#pragma omp simd reduction(min : mn) reduction(+ : cl)
-      for (int q = 0; q < n; ++q) {
+#pragma omp simd reduction(+ : cl)
+      for (int q = 0; q < r8(n); ++q) {
         const double a = rowin && q >= a0 && q <= a1 ? dtl : 0.0;
         double hh, hhu, hhv, c;
         stage1_state(h0[q], hu0[q], hv0[q], lh[q], lhu[q], lhv[q], fl[q], a, hm, hh, hhu, hhv, c);
@@ -370,21 +388,23 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
         double uu, vv, ww, gg, gr, ee;
         primitives(hh, hhu, hhv, X[q], y, zb[q], f, uu, vv, ww, gg, gr, ee);
         U[q] = uu, V[q] = vv, Wt[q] = ww, G[q] = gg, E[q] = ee;
-        mn = std::min(mn, hh > 0.0 ? gr : 1e300);
+        GR[q] = hh > 0.0 ? gr : 1e300;
       }
     } else {
       (void)hm, (void)dtl, (void)a0, (void)a1;
-#pragma omp simd reduction(min : mn)
-      for (int q = 0; q < n; ++q) {
+#pragma omp simd
+      for (int q = 0; q < r8(n); ++q) {
         const double hh = h0[q], hhu = hu0[q], hhv = hv0[q];
         H[q] = hh, HU[q] = hhu, HV[q] = hhv;
         double uu, vv, ww, gg, gr, ee;
         primitives(hh, hhu, hhv, X[q], y, zb[q], f, uu, vv, ww, gg, gr, ee);
         U[q] = uu, V[q] = vv, Wt[q] = ww, G[q] = gg, E[q] = ee;
-        mn = std::min(mn, hh > 0.0 ? gr : 1e300);
+        GR[q] = hh > 0.0 ? gr : 1e300;
       }
     }
     if (j >= ja && j <= jb) {
+#pragma omp simd reduction(min : mn)
+      for (int q = 0; q < n; ++q) mn = std::min(mn, GR[q]);
       m.row_mingn[size_t(j + 2)] = mn;
       m.row_clip1[size_t(j + 2)] = cl;
     }
@@ -413,7 +433,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict su = B.su[s];
     double* __restrict sv = B.sv[s];
 #pragma omp simd
-    for (int q = q0; q <= q1; ++q) {
+    for (int q = q0; q < q0 + r8(q1 - q0 + 1); ++q) {
       const double o = wa[q] * wb[q] * wc[q];
       se[q] = o * lim<MC>(eb[q] - ea[q], ec[q] - eb[q]);
       sh[q] = o * lim<MC>(hb[q] - ha[q], hc[q] - hb[q]);
@@ -449,16 +469,17 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict fnL = B.yfnL[sa];
     double* __restrict fnR = B.yfnR[sa];
     double* __restrict ft = B.yft[sa];
-    double smax = 0;
-#pragma omp simd reduction(max : smax)
-    for (int q = q0; q <= q1; ++q) {
-      double s;
+    double* __restrict sm = B.sm;
+#pragma omp simd
+    for (int q = q0; q < q0 + r8(q1 - q0 + 1); ++q) {
       face_flux(e[q] + 0.5 * se[q], h[q] + 0.5 * sh[q], v[q] + 0.5 * sv[q], u[q] + 0.5 * su[q], h[q],
                 0.5 * (se[q] - sh[q]), er[q] - 0.5 * ser[q], hr[q] - 0.5 * shr[q], vr[q] - 0.5 * svr[q],
                 ur[q] - 0.5 * sur[q], hr[q], -0.5 * (ser[q] - shr[q]), 0.5 * (g[q] + gr[q]), hm, fh[q], fnL[q],
-                fnR[q], ft[q], s);
-      smax = std::max(smax, s);
+                fnR[q], ft[q], sm[q]);
     }
+    double smax = 0;
+#pragma omp simd reduction(max : smax)
+    for (int q = q0; q <= q1; ++q) smax = std::max(smax, sm[q]);
     sy = std::max(sy, smax);
     for (int e2 = m.yrow_s[size_t(jf + 1)]; e2 < m.yrow_s[size_t(jf + 2)]; ++e2) {
       const int n = m.yrow[size_t(e2)];
@@ -485,7 +506,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict sv = B.xv;
     if constexpr (MUSCL) {
 #pragma omp simd
-      for (int q = 1; q <= n - 2; ++q) {
+      for (int q = 1; q < 1 + r8(n - 2); ++q) {
         const double o = w[q - 1] * w[q] * w[q + 1];
         se[q] = o * lim<MC>(e[q] - e[q - 1], e[q + 1] - e[q]);
         sh[q] = o * lim<MC>(h[q] - h[q - 1], h[q + 1] - h[q]);
@@ -497,16 +518,17 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict fnL = B.xfnL;
     double* __restrict fnR = B.xfnR;
     double* __restrict ft = B.xft;
-    double smax = 0;
-#pragma omp simd reduction(max : smax)
-    for (int q = 1; q <= n - 3; ++q) {
+    double* __restrict sm = B.sm;
+#pragma omp simd
+    for (int q = 1; q < 1 + r8(n - 3); ++q) {
       const int r = q + 1;
-      double s;
       face_flux(e[q] + 0.5 * se[q], h[q] + 0.5 * sh[q], u[q] + 0.5 * su[q], v[q] + 0.5 * sv[q], h[q],
                 0.5 * (se[q] - sh[q]), e[r] - 0.5 * se[r], h[r] - 0.5 * sh[r], u[r] - 0.5 * su[r], v[r] - 0.5 * sv[r],
-                h[r], -0.5 * (se[r] - sh[r]), 0.5 * (g[q] + g[r]), hm, fh[q], fnL[q], fnR[q], ft[q], s);
-      smax = std::max(smax, s);
+                h[r], -0.5 * (se[r] - sh[r]), 0.5 * (g[q] + g[r]), hm, fh[q], fnL[q], fnR[q], ft[q], sm[q]);
     }
+    double smax = 0;
+#pragma omp simd reduction(max : smax)
+    for (int q = 1; q <= n - 3; ++q) smax = std::max(smax, sm[q]);
     sx = std::max(sx, smax);
     for (int e2 = m.xrow_s[size_t(j)]; e2 < m.xrow_s[size_t(j + 1)]; ++e2) {
       const int n = m.xrow[size_t(e2)];
@@ -720,7 +742,9 @@ Solver::Solver(Domain d, Params p, const Environment& env) : d_(std::move(d)), p
   m.N = size_t(m.NX) * m.NY;
   // Small grids run on one thread: fork/join would cost more than the work.
   m.nt = p_.threads > 0 ? p_.threads : (m.N < 16384 ? 1 : omp_get_max_threads());
-  for (auto* a : {&m.fl, &m.zb, &m.h, &m.hu, &m.hv, &m.hs, &m.hus, &m.hvs, &m.lh, &m.lhu, &m.lhv}) a->assign(m.N, 0.0);
+  // 64 spare entries: the primitive loops read whole vectors past the end of the last row.
+  for (auto* a : {&m.fl, &m.zb, &m.h, &m.hu, &m.hv, &m.hs, &m.hus, &m.hvs, &m.lh, &m.lhu, &m.lhv})
+    a->assign(m.N + 64, 0.0);
   m.panel_of.assign(m.N, -1);
   m.xcol.resize(size_t(m.NX)), m.ycol.resize(size_t(m.NY));
   for (int i = -2; i < m.nx + 2; ++i) m.xcol[size_t(i + 2)] = d_.xc(i);
@@ -944,6 +968,7 @@ void Solver::advance_to(double T) {
     if (std::min(s1.min_gn, s2.min_gn) <= 0) stats_.gn_nonpositive = true;
     t_ = last ? T : t_ + dt;
     ++total_steps_, ++stats_.substeps;
+    m.timing.box_cells += double(m.r1 - m.r0 + 1) * double(m.c1 - m.c0 + 1);
     if (++steps > p_.max_substeps)
       throw NumericalFailure(fmt::format(
           "deckflow: CFL limit cannot be met: more than {} sub-steps between t = {} s and {} s (dt = {:.3g} s); "

@@ -118,6 +118,7 @@ struct IntervalStats {
 // maxima, and the step control (active box, budget).
 struct Timing {
   double sweep = 0, boundary = 0, loads = 0, other = 0;
+  double box_cells = 0;  // cells of the active box summed over accepted sub-steps
 };
 
 class Solver {
