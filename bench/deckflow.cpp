@@ -40,7 +40,19 @@ struct DamBreak {
   }
 };
 
-void dam_break(int n, int threads, double t_sim) {
+double cpu_now(clockid_t c) {
+  timespec t;
+  clock_gettime(c, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+struct DamRate {
+  double wall_rate = 0, cpu_rate = 0;  // M cell updates per wall second / per CPU second (all threads)
+};
+
+// The machine is shared: the rate per CPU second is the per-core figure, the wall rate is
+// what this run got.
+DamRate dam_break(int n, int threads, double t_sim) {
   DamBreak b(n);
   ScenarioGravity g;
   Params p;
@@ -49,17 +61,20 @@ void dam_break(int n, int threads, double t_sim) {
   s.set_state(b.h, b.z, b.z);
   s.advance_to(0.02);  // warm-up
   const long st0 = s.total_substeps();
-  const double t0 = now();
+  const Timing T0 = s.timing();
+  const double t0 = now(), c0 = cpu_now(CLOCK_PROCESS_CPUTIME_ID);
   s.advance_to(0.02 + t_sim);
-  const double el = now() - t0;
+  const double el = now() - t0, cpu = cpu_now(CLOCK_PROCESS_CPUTIME_ID) - c0;
   const long steps = s.total_substeps() - st0;
   const double cells = double(n) * n;
   const Timing& T = s.timing();
-  std::printf("dam break %5d^2 cells, %d thread(s): %5ld steps in %7.3f s wall: %7.1f M cell updates/s "
-              "(one update = one cell through both RK2 stages)\n",
-              n, threads, steps, el, cells * steps / el / 1e6);
-  std::printf("    main-thread CPU s: sweeps %.3f, boundary faces %.3f, loads %.3f, step control %.3f\n", T.sweep,
-              T.boundary, T.loads, T.other);
+  DamRate r{cells * steps / el / 1e6, cells * steps / cpu / 1e6};
+  std::printf("dam break %5d^2 cells, %d thread(s): %5ld steps in %7.3f s wall, %7.3f s CPU: %6.1f M cell updates/s "
+              "wall, %6.1f M per CPU second (one update = one cell through both RK2 stages)\n",
+              n, threads, steps, el, cpu, r.wall_rate, r.cpu_rate);
+  std::printf("    main-thread CPU s: sweeps %.3f, boundary faces %.3f, loads %.3f, step control %.3f\n",
+              T.sweep - T0.sweep, T.boundary - T0.boundary, T.loads - T0.loads, T.other - T0.other);
+  return r;
 }
 
 // A CG47-like forward deck (about the bow 55 m of a 161 m cruiser) and 30 min of harmonic
@@ -179,16 +194,35 @@ double deck_solver_only(const gw::DeckModel& deck, const fs::path& motion, long&
 }  // namespace
 
 int main(int argc, char** argv) {
-  // bench_deckflow [deck run duration s, default 1800] [all | dam | dam1 (1 thread only) | deck]
+  // bench_deckflow [deck run duration s, default 1800] [all | dam | dam1 (1 thread only) | deck | solver (deck run without recording only)]
   const double duration = argc > 1 ? std::atof(argv[1]) : 1800.0;
   const std::string what = argc > 2 ? argv[2] : "all";
   std::printf("deckflow benchmarks (2nd order MUSCL-MC + HLLC + hydrostatic reconstruction + SSP-RK2, double)\n");
-  std::printf("OpenMP max threads: %d\n", omp_get_max_threads());
-  if (what != "deck")
-  for (int n : {256, 1024}) {
-    const double t_sim = n >= 1024 ? 0.3 : 1.0;
-    dam_break(n, 1, t_sim);
-    if (what != "dam1") dam_break(n, 2, t_sim);
+  double load[3] = {0, 0, 0};
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf %lf %lf", &load[0], &load[1], &load[2]) != 3) load[0] = -1;
+    std::fclose(f);
+  }
+  std::printf("OpenMP max threads: %d; load average before the runs %.2f (other processes share the cores: wall "
+              "figures are what this run got)\n",
+              omp_get_max_threads(), load[0]);
+  DamRate big1, big2;
+  if (what == "all" || what == "dam" || what == "dam1") {
+    for (int n : {256, 1024}) {
+      const double t_sim = n >= 1024 ? 0.3 : 1.0;
+      const DamRate r1 = dam_break(n, 1, t_sim);
+      if (what != "dam1") {
+        const DamRate r2 = dam_break(n, 2, t_sim);
+        std::printf("    2-thread speed-up (wall, against the 1-thread run above): %.2f\n", r2.wall_rate / r1.wall_rate);
+        if (n == 1024) big2 = r2;
+      }
+      if (n == 1024) big1 = r1;
+    }
+    std::printf("FIGURE dam break 1024^2, 1 thread: %.1f M cell updates/s wall, %.1f M per CPU second (goal >= 60)\n",
+                big1.wall_rate, big1.cpu_rate);
+    if (what != "dam1")
+      std::printf("FIGURE dam break 1024^2, 2-thread scaling (wall rate ratio): %.2f (goal near 2)\n",
+                  big2.wall_rate / big1.wall_rate);
   }
   if (what == "dam" || what == "dam1") return 0;
   const gw::DeckModel deck = cg47_like_deck();
@@ -198,13 +232,16 @@ int main(int argc, char** argv) {
   o.grid.target_cells = 2500;
   o.params.threads = 1;
   const double t0 = now();
-  DeckRunResult r = run_deck(deck, motion, o, gw::Provenance::make("bench", ""));
+  DeckRunResult r;
+  if (what != "solver") r = run_deck(deck, motion, o, gw::Provenance::make("bench", ""));
   const double el = now() - t0;
-  std::printf("%.0f-s deck run (CG47-like bow deck, %d deck cells, motion step %.2f s, 1 thread): %.2f s wall "
-              "(goal <= 5 s for 1800 s), %ld sub-steps, max volume %.1f m^3, inflow %.1f m^3, mass error %.1e\n",
-              duration, r.deck_cells, dt, el, r.substeps, r.max_volume, r.inflow, r.mass_error);
-  std::printf("    time loop CPU %.2f s: sweeps %.3f, boundary faces %.3f, loads %.3f, step control %.3f\n", r.run_cpu_s,
-              r.timing.sweep, r.timing.boundary, r.timing.loads, r.timing.other);
+  if (what != "solver") {
+    std::printf("%.0f-s deck run (CG47-like bow deck, %d deck cells, motion step %.2f s, 1 thread): %.2f s wall "
+                "(goal <= 5 s for 1800 s), %ld sub-steps, max volume %.1f m^3, inflow %.1f m^3, mass error %.1e\n",
+                duration, r.deck_cells, dt, el, r.substeps, r.max_volume, r.inflow, r.mass_error);
+    std::printf("    time loop CPU %.2f s: sweeps %.3f, boundary faces %.3f, loads %.3f, step control %.3f\n", r.run_cpu_s,
+                r.timing.sweep, r.timing.boundary, r.timing.loads, r.timing.other);
+  }
   long subs = 0;
   Timing ts;
   double cpu = 0;
@@ -215,6 +252,13 @@ int main(int argc, char** argv) {
   std::printf("    main-thread CPU s: sweeps %.3f (%.1f M box-cell updates/s), boundary faces %.3f, loads %.3f, step "
               "control %.3f\n",
               ts.sweep, ts.box_cells / ts.sweep / 1e6, ts.boundary, ts.loads, ts.other);
+  std::printf("FIGURE %.0f-s CG47-like deck run (solver): %.2f s wall, %.2f s CPU (goal <= 5 s for 1800 s)\n", duration,
+              es, cpu);
+  if (what != "solver") std::printf("FIGURE %.0f-s CG47-like deck run with recording (run_deck, no file): %.2f s wall\n", duration, el);
+  if (what == "solver") {
+    fs::remove(motion);
+    return 0;
+  }
   fs::path out = fs::temp_directory_path() / "gw_bench_deckflow.h5";
   o.out = out;
   o.field_every = 10;

@@ -157,12 +157,14 @@ struct RowBuf {
   double *se[2], *sh[2], *su[2], *sv[2];
   double *yfh[2], *yfnL[2], *yfnR[2], *yft[2];
   double *xe, *xh, *xu, *xv, *xfh, *xfnL, *xfnR, *xft;
-  double *sm, *gr;  // face speeds and raw g_n of one row, reduced over the real range
+  // Face speeds and raw g_n of one row; their running maxima / minimum per column over the
+  // rows of the block (elementwise, reduced once per block over the real columns).
+  double *sm, *gr, *smx, *smy, *grm;
   void init(int width) {
     // Rows of a multiple of 8 doubles on 64-byte boundaries; 32 spare entries for the loops
     // rounded up to whole vectors.
     const size_t W = (size_t(width) + 32 + 7) / 8 * 8;
-    mem.assign(58 * W + 8, 0.0);  // slopes stay 0 for first order
+    mem.assign(61 * W + 8, 0.0);  // slopes stay 0 for first order
     double* p = mem.data();
     while (reinterpret_cast<uintptr_t>(p) % 64 != 0) ++p;
     auto take = [&]() {
@@ -179,7 +181,7 @@ struct RowBuf {
       yfh[s] = take(), yfnL[s] = take(), yfnR[s] = take(), yft[s] = take();
     }
     xe = take(), xh = take(), xu = take(), xv = take(), xfh = take(), xfnL = take(), xfnR = take(), xft = take();
-    sm = take(), gr = take();
+    sm = take(), gr = take(), smx = take(), smy = take(), grm = take();
   }
 };
 
@@ -211,11 +213,13 @@ struct Solver::Impl {
   // Face lists (ascending face index): by cell row (all faces), x-faces by cell row, y-faces
   // by face row + 1 (the y-face between rows jf and jf + 1 is stored at row jf >= -1).
   std::vector<int> crow_s, crow, xrow_s, xrow, yrow_s, yrow;
-  std::vector<double> row_clip1, row_clip2, row_hmax, row_hsum, row_mingn;
+  std::vector<double> row_clip1, row_clip2, row_hmax, row_hsum;
   std::vector<int> row_i0, row_i1;
-  std::vector<double> blk_sx, blk_sy;
+  std::vector<double> blk_sx, blk_sy, blk_mn;
   std::vector<double> elev, evx, evy;
   std::vector<int> panel_of;  // padded cell -> deck panel (-1: not fluid)
+  std::vector<size_t> pcell;  // deck panel -> padded cell
+  std::vector<double> fcell;  // interval maximum of the deck force per padded cell (N)
   Eigen::Vector3d rref = Eigen::Vector3d::Zero();
   Field F;
   Forcing fc;
@@ -227,6 +231,12 @@ struct Solver::Impl {
   int wj0 = 0, wj1 = -1, wi0 = 0, wi1 = -1;
   double hmax = 0;
   Timing timing;
+  double clk = 0;  // thread CPU time at the last lap
+  void lap(double& acc) {
+    const double n = thread_cpu();
+    acc += n - clk;
+    clk = n;
+  }
   std::vector<double> load_w, load_ww;
   size_t P(int i, int j) const { return size_t(j + 2) * NX + size_t(i + 2); }
 };
@@ -338,7 +348,8 @@ void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, 
 // on the fly and writes U = (U0 + U1 + dt L(U1)) / 2 to the spare arrays. Rows of the block's
 // stencil outside it are recomputed, so the result does not depend on the blocking.
 template <bool S2, bool MUSCL, bool MC>
-void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B, double& sx_out, double& sy_out) {
+void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B, double& sx_out, double& sy_out,
+                 double& mn_out) {
   const Forcing fc = m.fc;
   const double hmin = fc.hmin;
   const int off = m.c0 - 2;         // buffer column q holds cell column off + q
@@ -346,7 +357,6 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
   const int qa = 2, qb = nq - 3;    // the box columns
   const double idx = 1.0 / d.dx, idy = 1.0 / d.dy;
   const double* __restrict xc = m.xcol.data() + (off + 2);
-  double sx = 0, sy = 0;
 
   // Each lambda copies the scalars it uses: a captured reference inside the loop stops the
   // vectoriser ("no vectype"), and then sqrt and the divisions run scalar.
@@ -372,7 +382,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict E = B.eta[s];
     double* __restrict GR = B.gr;
     const double y = m.ycol[size_t(j + 2)];
-    double mn = 1e300, cl = 0;
+    double cl = 0;
     if constexpr (S2) {
       const double* __restrict lh = m.lh.data() + g;
       const double* __restrict lhu = m.lhu.data() + g;
@@ -403,9 +413,9 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
       }
     }
     if (j >= ja && j <= jb) {
-#pragma omp simd reduction(min : mn)
-      for (int q = 0; q < n; ++q) mn = std::min(mn, GR[q]);
-      m.row_mingn[size_t(j + 2)] = mn;
+      double* __restrict gm = B.grm;
+#pragma omp simd
+      for (int q = 0; q < r8(n); ++q) gm[q] = std::min(gm[q], GR[q]);
       m.row_clip1[size_t(j + 2)] = cl;
     }
   };
@@ -477,10 +487,9 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
                 ur[q] - 0.5 * sur[q], hr[q], -0.5 * (ser[q] - shr[q]), 0.5 * (g[q] + gr[q]), hm, fh[q], fnL[q],
                 fnR[q], ft[q], sm[q]);
     }
-    double smax = 0;
-#pragma omp simd reduction(max : smax)
-    for (int q = q0; q <= q1; ++q) smax = std::max(smax, sm[q]);
-    sy = std::max(sy, smax);
+    double* __restrict sa_ = B.smy;
+#pragma omp simd
+    for (int q = q0; q < q0 + r8(q1 - q0 + 1); ++q) sa_[q] = std::max(sa_[q], sm[q]);
     for (int e2 = m.yrow_s[size_t(jf + 1)]; e2 < m.yrow_s[size_t(jf + 2)]; ++e2) {
       const int n = m.yrow[size_t(e2)];
       const BoundaryFace& f = d.faces[size_t(n)];
@@ -526,10 +535,9 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
                 0.5 * (se[q] - sh[q]), e[r] - 0.5 * se[r], h[r] - 0.5 * sh[r], u[r] - 0.5 * su[r], v[r] - 0.5 * sv[r],
                 h[r], -0.5 * (se[r] - sh[r]), 0.5 * (g[q] + g[r]), hm, fh[q], fnL[q], fnR[q], ft[q], sm[q]);
     }
-    double smax = 0;
-#pragma omp simd reduction(max : smax)
-    for (int q = 1; q <= n - 3; ++q) smax = std::max(smax, sm[q]);
-    sx = std::max(sx, smax);
+    double* __restrict sa_ = B.smx;
+#pragma omp simd
+    for (int q = 1; q < 1 + r8(n - 3); ++q) sa_[q] = std::max(sa_[q], sm[q]);
     for (int e2 = m.xrow_s[size_t(j)]; e2 < m.xrow_s[size_t(j + 1)]; ++e2) {
       const int n = m.xrow[size_t(e2)];
       const BoundaryFace& f = d.faces[size_t(n)];
@@ -624,6 +632,9 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     }
   };
 
+  std::fill(B.smx, B.smx + r8(nq) + 8, 0.0);
+  std::fill(B.smy, B.smy + r8(nq) + 8, 0.0);
+  std::fill(B.grm, B.grm + r8(nq) + 8, 1e300);
   for (int j = ja - 2; j <= ja + 1; ++j) prim_row(j);
   if constexpr (MUSCL) slope_y(ja - 1), slope_y(ja);
   face_y(ja - 1);
@@ -634,7 +645,11 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     faces_x(j);
     update(j);
   }
-  sx_out = sx, sy_out = sy;
+  double sx = 0, sy = 0, mn = 1e300;
+  for (int q = 1; q <= nq - 3; ++q) sx = std::max(sx, B.smx[q]);
+  for (int q = qa; q <= qb; ++q) sy = std::max(sy, B.smy[q]);
+  for (int q = 0; q < nq; ++q) mn = std::min(mn, B.grm[q]);
+  sx_out = sx, sy_out = sy, mn_out = mn;
 }
 
 template <bool S2, bool MUSCL, bool MC>
@@ -643,14 +658,14 @@ void sweep_all(Impl& m, const Domain& d, double dt) {
   // Blocks of >= 16 rows: the priming of a block recomputes 4 rows of primitives.
   const int nb = std::max(1, std::min(m.nt, rows / 16));
   if (nb == 1) {
-    sweep_block<S2, MUSCL, MC>(m, d, dt, m.r0, m.r1, m.bufs[0], m.blk_sx[0], m.blk_sy[0]);
+    sweep_block<S2, MUSCL, MC>(m, d, dt, m.r0, m.r1, m.bufs[0], m.blk_sx[0], m.blk_sy[0], m.blk_mn[0]);
     return;
   }
 #pragma omp parallel for num_threads(nb) schedule(static, 1)
   for (int b = 0; b < nb; ++b) {
     const int ja = m.r0 + int(long(rows) * b / nb), jb = m.r0 + int(long(rows) * (b + 1) / nb) - 1;
     sweep_block<S2, MUSCL, MC>(m, d, dt, ja, jb, m.bufs[size_t(omp_get_thread_num())], m.blk_sx[size_t(b)],
-                               m.blk_sy[size_t(b)]);
+                               m.blk_sy[size_t(b)], m.blk_mn[size_t(b)]);
   }
 }
 
@@ -659,12 +674,9 @@ void sweep_all(Impl& m, const Domain& d, double dt) {
 StageOut stage(Impl& m, const Domain& d, const Params& p, const Environment& env, double t, bool s2, double dt) {
   StageOut so;
   set_forcing(m, p, env, t);
-  double tc = thread_cpu();
   double bs = 0;
   boundary_faces(m, d, env, t, s2, dt, so, bs);
-  double tn = thread_cpu();
-  m.timing.boundary += tn - tc;
-  tc = tn;
+  m.lap(m.timing.boundary);
   const int rows = m.r1 - m.r0 + 1;
   const int nb = std::max(1, std::min(m.nt, rows / 16));
   std::fill(m.blk_sx.begin(), m.blk_sx.end(), 0.0);
@@ -681,7 +693,7 @@ StageOut stage(Impl& m, const Domain& d, const Params& p, const Environment& env
   }
   double sx = 0, sy = 0;
   for (int b = 0; b < nb; ++b) sx = std::max(sx, m.blk_sx[size_t(b)]), sy = std::max(sy, m.blk_sy[size_t(b)]);
-  for (int j = m.r0; j <= m.r1; ++j) so.min_gn = std::min(so.min_gn, m.row_mingn[size_t(j + 2)]);
+  for (int b = 0; b < nb; ++b) so.min_gn = std::min(so.min_gn, m.blk_mn[size_t(b)]);
   if (s2)
     for (int j = m.r0; j <= m.r1; ++j) {
       const size_t r = size_t(j + 2);
@@ -691,7 +703,7 @@ StageOut stage(Impl& m, const Domain& d, const Params& p, const Environment& env
     }
   // Boundary faces: their states move at most at |un| + 2c; a cell may have two of them.
   so.rate = std::max(sx / d.dx + sy / d.dy, bs * (1.0 / d.dx + 1.0 / d.dy));
-  m.timing.sweep += thread_cpu() - tc;
+  m.lap(m.timing.sweep);
   return so;
 }
 
@@ -746,6 +758,7 @@ Solver::Solver(Domain d, Params p, const Environment& env) : d_(std::move(d)), p
   for (auto* a : {&m.fl, &m.zb, &m.h, &m.hu, &m.hv, &m.hs, &m.hus, &m.hvs, &m.lh, &m.lhu, &m.lhv})
     a->assign(m.N + 64, 0.0);
   m.panel_of.assign(m.N, -1);
+  m.fcell.assign(m.N + 64, 0.0);
   m.xcol.resize(size_t(m.NX)), m.ycol.resize(size_t(m.NY));
   for (int i = -2; i < m.nx + 2; ++i) m.xcol[size_t(i + 2)] = d_.xc(i);
   for (int j = -2; j < m.ny + 2; ++j) m.ycol[size_t(j + 2)] = d_.yc(j);
@@ -760,6 +773,7 @@ Solver::Solver(Domain d, Params p, const Environment& env) : d_(std::move(d)), p
         sx += d_.xc(i), sy += d_.yc(j), sz += m.zb[k];
         ++nf;
         m.panel_of[k] = int(deck_cells_.size());
+        m.pcell.push_back(k);
         deck_cells_.push_back(j * d_.nx + i);
       }
     }
@@ -793,11 +807,11 @@ Solver::Solver(Domain d, Params p, const Environment& env) : d_(std::move(d)), p
   auto cand = d_.boundary_candidates();
   if (cand.size() != d_.faces.size()) throw InternalError("deckflow: boundary faces do not cover the fluid region");
   m.elev.assign(size_t(env.n_edge_points()), 0), m.evx = m.elev, m.evy = m.elev;
-  for (auto* a : {&m.row_clip1, &m.row_clip2, &m.row_hmax, &m.row_hsum, &m.row_mingn}) a->assign(size_t(m.NY), 0.0);
+  for (auto* a : {&m.row_clip1, &m.row_clip2, &m.row_hmax, &m.row_hsum}) a->assign(size_t(m.NY), 0.0);
   m.row_i0.assign(size_t(m.NY), 0), m.row_i1.assign(size_t(m.NY), -1);
   m.bufs.resize(size_t(std::max(1, m.nt)));
   for (auto& b : m.bufs) b.init(m.NX);
-  m.blk_sx.assign(m.bufs.size(), 0.0), m.blk_sy.assign(m.bufs.size(), 0.0);
+  m.blk_sx.assign(m.bufs.size(), 0.0), m.blk_sy.assign(m.bufs.size(), 0.0), m.blk_mn.assign(m.bufs.size(), 1e300);
   deck_fmax_.assign(deck_cells_.size(), 0.0);
   wall_fmax_.assign(d_.wall_panels.size(), 0.0);
   wall_wet_.assign(d_.wall_panels.size(), 0.0);
@@ -875,8 +889,7 @@ double Solver::volume() const {
 void Solver::advance_to(double T) {
   Impl& m = *m_;
   if (!(T > t_)) return;
-  const double tc0 = thread_cpu();
-  double t_other = 0;
+  m.clk = thread_cpu();
   long steps = 0;
   // Deck-edge faces where the sea may exceed the crest during [t, T] (relative elevation is
   // linear in time between motion samples, so both ends decide), and prescribed inflows.
@@ -899,9 +912,8 @@ void Solver::advance_to(double T) {
     if (f.kind == FaceKind::inflow && (f.in_h > 0 || f.in_un != 0)) add_in(f);
   const bool inflow_possible = jin1 >= 0;
   if (!m.wet_valid) scan_wet(m);
-  t_other += thread_cpu() - tc0;
+  m.lap(m.timing.other);
   while (t_ < T) {
-    const double tc = thread_cpu();
     if (!inflow_possible && m.hmax > 0 && m.hmax < p_.h_min && p_.drain_film) {
       // Only a film thinner than h_min is left (it carries no momentum and would drain over
       // the edges forever): it is removed and booked as drained film, so the deck is dry and
@@ -925,7 +937,7 @@ void Solver::advance_to(double T) {
     }
     m.r0 = std::max(0, jmin - 3), m.r1 = std::min(m.ny - 1, jmax + 3);
     m.c0 = std::max(0, imin - 3), m.c1 = std::min(m.nx - 1, imax + 3);
-    t_other += thread_cpu() - tc;
+    m.lap(m.timing.other);
     StageOut s1 = stage(m, d_, p_, env_, t_, false, 0.0);
     double dt_cap = 1e300;
     StageOut s2;
@@ -949,7 +961,6 @@ void Solver::advance_to(double T) {
             "raise numerics.max_substeps or coarsen the grid",
             p_.max_substeps, t_, T, dt_cap));
     }
-    const double tc2 = thread_cpu();
     m.h.swap(m.hs), m.hu.swap(m.hus), m.hv.swap(m.hvs);
     // The old state is zero outside the box (the box holds all its water): so is the spare.
     m.sr0 = m.r0, m.sr1 = m.r1, m.sc0 = m.c0, m.sc1 = m.c1;
@@ -974,10 +985,11 @@ void Solver::advance_to(double T) {
           "deckflow: CFL limit cannot be met: more than {} sub-steps between t = {} s and {} s (dt = {:.3g} s); "
           "raise numerics.max_substeps or coarsen the grid",
           p_.max_substeps, t_, T, dt));
-    t_other += thread_cpu() - tc2;
+    m.lap(m.timing.other);
     loads_update(m.r0, m.r1, m.c0, m.c1);
   }
-  m.timing.other += t_other;
+  for (size_t n = 0; n < deck_fmax_.size(); ++n) deck_fmax_[n] = m.fcell[m.pcell[n]];
+  m.lap(m.timing.other);
 }
 
 void Solver::deck_forces_now(std::vector<double>& force) const {
@@ -1041,21 +1053,27 @@ const Timing& Solver::timing() const { return m_->timing; }
 // columns c0..c1 (outside them the deck is dry: no load).
 void Solver::loads_update(int r0, int r1, int c0, int c1) {
   Impl& m = *m_;
-  const double tc = thread_cpu();
   const Field F = env_.field(t_);
-  const double A = d_.dx * d_.dy;
+  const double A = d_.dx * d_.dy, rho = d_.rho, hmin = p_.h_min;
+  const double c0z = F.c0.z(), M20 = F.M(2, 0), M21 = F.M(2, 1), M22 = F.M(2, 2), wx = F.omega.x(), wy = F.omega.y();
   for (int j = r0; j <= r1; ++j) {
+    const size_t b = m.P(c0, j);
     const double y = m.ycol[size_t(j + 2)];
-    for (int i = c0; i <= c1; ++i) {
-      const size_t k = m.P(i, j);
-      const double h = m.h[k];
-      if (h <= 0) continue;
-      const double uu = h > p_.h_min ? m.hu[k] / h : 0, vv = h > p_.h_min ? m.hv[k] / h : 0;
-      const double gz = F.c0.z() + F.M(2, 0) * m.xcol[size_t(i + 2)] + F.M(2, 1) * y + F.M(2, 2) * m.zb[k];
-      const double gn = -gz + 2.0 * (F.omega.x() * vv - F.omega.y() * uu);
-      const double fd = d_.rho * std::max(gn, 0.0) * h * A;  // as deck_forces_now()
-      double& mx = deck_fmax_[size_t(m.panel_of[k])];
-      mx = std::max(mx, fd);
+    const double* __restrict h = m.h.data() + b;
+    const double* __restrict hu = m.hu.data() + b;
+    const double* __restrict hv = m.hv.data() + b;
+    const double* __restrict zb = m.zb.data() + b;
+    const double* __restrict x = m.xcol.data() + (c0 + 2);
+    double* __restrict fm = m.fcell.data() + b;
+    // As deck_forces_now(); a dry cell gives 0 and the maximum is >= 0.
+#pragma omp simd
+    for (int i = 0; i <= c1 - c0; ++i) {
+      const double hh = h[i];
+      const bool wet = hh > hmin;
+      const double uu = wet ? hu[i] / hh : 0, vv = wet ? hv[i] / hh : 0;
+      const double gz = c0z + M20 * x[i] + M21 * y + M22 * zb[i];
+      const double gn = -gz + 2.0 * (wx * vv - wy * uu);
+      fm[i] = std::max(fm[i], rho * std::max(gn, 0.0) * hh * A);
     }
   }
   if (!d_.wall_panels.empty()) {
@@ -1077,7 +1095,7 @@ void Solver::loads_update(int r0, int r1, int c0, int c1) {
   }
   stats_.max_depth = std::max(stats_.max_depth, m.hmax);
   if (m.hmax > p_.h_valid_max) stats_.depth_exceeded = true;
-  m.timing.loads += thread_cpu() - tc;
+  m.lap(m.timing.loads);
 }
 
 void Solver::reset_interval(bool include_current) {
@@ -1085,11 +1103,14 @@ void Solver::reset_interval(bool include_current) {
   std::fill(deck_fmax_.begin(), deck_fmax_.end(), 0.0);
   std::fill(wall_fmax_.begin(), wall_fmax_.end(), 0.0);
   std::fill(wall_wet_.begin(), wall_wet_.end(), 0.0);
+  Impl& m = *m_;
+  std::fill(m.fcell.begin(), m.fcell.end(), 0.0);
   if (include_current) {
-    Impl& m = *m_;
+    m.clk = thread_cpu();
     if (!m.wet_valid) scan_wet(m);
     if (!std::isfinite(m.hmax)) throw NumericalFailure(fmt::format("deckflow: depth is not finite at t = {} s", t_));
     loads_update(0, d_.ny - 1, 0, d_.nx - 1);
+    for (size_t n = 0; n < deck_fmax_.size(); ++n) deck_fmax_[n] = m.fcell[m.pcell[n]];
   }
 }
 
