@@ -7,6 +7,7 @@
 #include "gw/errors.h"
 #include "gw/motion/bodies.h"
 #include "gw/motion/cli.h"
+#include "gw/motion/field.h"
 #include "gw/motion/hydro_run.h"
 #include "gw/units.h"
 #include "gw/hull.h"
@@ -19,6 +20,10 @@ namespace {
 struct HydroArgs {
   std::string mesh, body, ship, out, wamit, cog = "0,0,0", gyration = "0,0,0", ref = "0,0,0", headings = "180";
   double mass = 0, rho = gw::units::rho_sea, omega_min = 0, omega_max = 0, lid_size = 2.0, lid_inset = 1.0;
+  double field_offset = 0.5;
+  int kochin_angles = 0;
+  std::string field_points;
+  bool no_deck_field = false;
   int n_omega = 0, threads = 0, stations = 64, girth = 16;
   bool no_lid = false, no_symmetry = false;
 };
@@ -73,7 +78,15 @@ void add_hydro(gw::StageApp& s, std::function<int()>& action) {
   c->add_flag("--no-symmetry", a->no_symmetry, "do not use the y = 0 symmetry plane");
   c->add_option("--lid-size", a->lid_size, "lid panel size / median waterline panel length");
   c->add_option("--lid-inset", a->lid_inset, "gap between lid and waterline / lid panel size");
+  c->add_option("--field-points", a->field_points,
+                "wave-field points X,Y,Z;X,Y,Z;... in m (z <= 0, outside the body), instead of the deck-edge points");
+  c->add_option("--kochin-angles", a->kochin_angles,
+                "Kochin functions / far-field damping check at this many directions (0: automatic, -1: off)");
   c->add_option("--threads", a->threads, "OpenMP threads over frequencies (0: default)");
+  c->add_flag("--no-deck-field", a->no_deck_field,
+              "with --ship: no wave-field transfer functions at the deck-edge points");
+  c->add_option("--field-offset", a->field_offset,
+                "with --ship: deck-edge field points lie this many waterline panel sizes outside the waterline");
   c->callback([a, &s, &action, omin, omax, nom]() {
     bool freq_given = omin->count() + omax->count() + nom->count() > 0;
     action = [a, &s, freq_given]() -> int {
@@ -99,7 +112,14 @@ void add_hydro(gw::StageApp& s, std::function<int()>& action) {
           a->omega_max = 2.0;
           a->n_omega = 40;
         }
-        ship_echo = fmt::format("ship = \"{}\"\nstations = {}\ngirth = {}\n", a->ship, a->stations, a->girth);
+        if (!(a->field_offset > 0.0 && a->field_offset <= 10.0))
+          throw gw::BadInput("command line", "field-offset", "a number of panel sizes in (0, 10]");
+        if (!a->no_deck_field && !ship.deck.edge_points.empty()) {
+          run.bem.field_points = field::deck_edge_field_points(run.mesh, ship.deck.edge_points, a->field_offset);
+          for (const auto& e : ship.deck.edge_points) run.deck_edge_points.push_back(e.r);
+        }
+        ship_echo = fmt::format("ship = \"{}\"\nstations = {}\ngirth = {}\ndeck_field = {}\nfield_offset = {}\n",
+                                a->ship, a->stations, a->girth, !a->no_deck_field, a->field_offset);
       } else if (!freq_given) {
         throw gw::BadInput("command line", "omega-min/omega-max/n-omega", "the frequency range (required without --ship)");
       }
@@ -127,6 +147,18 @@ void add_hydro(gw::StageApp& s, std::function<int()>& action) {
       run.bem.lid_size = a->lid_size;
       run.bem.lid_inset = a->lid_inset;
       run.bem.threads = a->threads;
+      run.bem.kochin_angles = a->kochin_angles;
+      if (!a->field_points.empty()) {
+        run.bem.field_points.clear();
+        run.deck_edge_points.clear();
+        std::string rest = a->field_points;
+        for (size_t at = 0; at != std::string::npos;) {
+          size_t semi = rest.find(';', at);
+          std::string item = rest.substr(at, semi == std::string::npos ? std::string::npos : semi - at);
+          run.bem.field_points.push_back(vec3(item, "field-points"));
+          at = semi == std::string::npos ? semi : semi + 1;
+        }
+      }
       run.bem.ref = vec3(a->ref, "ref");
       run.mass.mass_kg = a->mass;
       run.mass.cog = vec3(a->cog, "cog");
@@ -135,9 +167,9 @@ void add_hydro(gw::StageApp& s, std::function<int()>& action) {
       run.wamit_prefix = a->wamit;
       prov.resolved_inputs = ship_echo + fmt::format(
           "rho = {}\nmass_kg = {}\ncog_m = [{}]\ngyration_m = [{}]\nomega_min = {}\nomega_max = {}\nn_omega = {}\n"
-          "headings_deg = [{}]\nlid = {}\nsymmetry = {}\nlid_size = {}\nlid_inset = {}\nref_m = [{}]\n",
+          "headings_deg = [{}]\nlid = {}\nsymmetry = {}\nlid_size = {}\nlid_inset = {}\nref_m = [{}]\nkochin_angles = {}\nfield_points = \"{}\"\n",
           a->rho, a->mass, a->cog, a->gyration, a->omega_min, a->omega_max, a->n_omega, a->headings, !a->no_lid,
-          !a->no_symmetry, a->lid_size, a->lid_inset, a->ref);
+          !a->no_symmetry, a->lid_size, a->lid_inset, a->ref, a->kochin_angles, a->field_points);
       run_hydro(run, prov);
       return 0;
     };
