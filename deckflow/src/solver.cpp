@@ -232,6 +232,8 @@ struct Solver::Impl {
   double hmax = 0;
   Timing timing;
   double clk = 0;  // thread CPU time at the last lap
+  bool fold_deck = false;  // stage 1 updates the deck load maxima (not on the first sub-step of a call)
+  double rho_area = 0;     // rho dx dy
   void lap(double& acc) {
     const double n = thread_cpu();
     acc += n - clk;
@@ -417,6 +419,15 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
 #pragma omp simd
       for (int q = 0; q < r8(n); ++q) gm[q] = std::min(gm[q], GR[q]);
       m.row_clip1[size_t(j + 2)] = cl;
+      if constexpr (!S2) {
+        if (m.fold_deck && j >= m.r0 && j <= m.r1) {
+          // Deck loads of the state at the start of this sub-step (the end of the previous
+          // one), as deck_forces_now(): rho max(g_n, 0) h A; a dry cell gives 0.
+          double* __restrict fm = m.fcell.data() + g;
+          const double rA = m.rho_area;
+          for (int q = a0; q <= a1; ++q) fm[q] = std::max(fm[q], rA * std::max(GR[q], 0.0) * H[q]);
+        }
+      }
     }
   };
 
@@ -759,6 +770,7 @@ Solver::Solver(Domain d, Params p, const Environment& env) : d_(std::move(d)), p
     a->assign(m.N + 64, 0.0);
   m.panel_of.assign(m.N, -1);
   m.fcell.assign(m.N + 64, 0.0);
+  m.rho_area = d_.rho * d_.dx * d_.dy;
   m.xcol.resize(size_t(m.NX)), m.ycol.resize(size_t(m.NY));
   for (int i = -2; i < m.nx + 2; ++i) m.xcol[size_t(i + 2)] = d_.xc(i);
   for (int j = -2; j < m.ny + 2; ++j) m.ycol[size_t(j + 2)] = d_.yc(j);
@@ -890,6 +902,8 @@ void Solver::advance_to(double T) {
   Impl& m = *m_;
   if (!(T > t_)) return;
   m.clk = thread_cpu();
+  m.fold_deck = false;
+  bool stepped = false;
   long steps = 0;
   // Deck-edge faces where the sea may exceed the crest during [t, T] (relative elevation is
   // linear in time between motion samples, so both ends decide), and prescribed inflows.
@@ -986,7 +1000,13 @@ void Solver::advance_to(double T) {
           "raise numerics.max_substeps or coarsen the grid",
           p_.max_substeps, t_, T, dt));
     m.lap(m.timing.other);
-    loads_update(m.r0, m.r1, m.c0, m.c1);
+    loads_update(m.r0, m.r1, m.c0, m.c1, false);
+    m.fold_deck = stepped = true;
+  }
+  m.fold_deck = false;
+  if (stepped) {  // the deck loads of the final state (the others were folded into stage 1)
+    loads_deck(m.r0, m.r1, m.c0, m.c1);
+    m.lap(m.timing.loads);
   }
   for (size_t n = 0; n < deck_fmax_.size(); ++n) deck_fmax_[n] = m.fcell[m.pcell[n]];
   m.lap(m.timing.other);
@@ -1049,9 +1069,9 @@ void Solver::wall_forces_now(std::vector<double>& force, std::vector<double>& we
 
 const Timing& Solver::timing() const { return m_->timing; }
 
-// Interval maxima of the loads of the current state, over the cells of rows r0..r1 and
+// Interval maxima of the deck loads of the current state over the cells of rows r0..r1 and
 // columns c0..c1 (outside them the deck is dry: no load).
-void Solver::loads_update(int r0, int r1, int c0, int c1) {
+void Solver::loads_deck(int r0, int r1, int c0, int c1) {
   Impl& m = *m_;
   const Field F = env_.field(t_);
   const double A = d_.dx * d_.dy, rho = d_.rho, hmin = p_.h_min;
@@ -1076,6 +1096,14 @@ void Solver::loads_update(int r0, int r1, int c0, int c1) {
       fm[i] = std::max(fm[i], rho * std::max(gn, 0.0) * hh * A);
     }
   }
+}
+
+// Interval maxima of the wall loads (and the deck ones unless they are folded into the
+// sweep) of the current state, over the cells of rows r0..r1 and columns c0..c1.
+void Solver::loads_update(int r0, int r1, int c0, int c1, bool deck) {
+  Impl& m = *m_;
+  if (deck) loads_deck(r0, r1, c0, c1);
+  const Field F = env_.field(t_);
   if (!d_.wall_panels.empty()) {
     std::vector<double>& fw = m.load_w;
     std::vector<double>& ww = m.load_ww;
@@ -1109,7 +1137,7 @@ void Solver::reset_interval(bool include_current) {
     m.clk = thread_cpu();
     if (!m.wet_valid) scan_wet(m);
     if (!std::isfinite(m.hmax)) throw NumericalFailure(fmt::format("deckflow: depth is not finite at t = {} s", t_));
-    loads_update(0, d_.ny - 1, 0, d_.nx - 1);
+    loads_update(0, d_.ny - 1, 0, d_.nx - 1, true);
     for (size_t n = 0; n < deck_fmax_.size(); ++n) deck_fmax_[n] = m.fcell[m.pcell[n]];
   }
 }

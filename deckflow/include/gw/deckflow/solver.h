@@ -185,7 +185,8 @@ class Solver {
   std::vector<int> deck_cells_;
   std::vector<double> deck_fmax_, wall_fmax_, wall_wet_;
   IntervalStats stats_;
-  void loads_update(int r0, int r1, int c0, int c1);  // over the cells of that box
+  void loads_update(int r0, int r1, int c0, int c1, bool deck);  // over the cells of that box
+  void loads_deck(int r0, int r1, int c0, int c1);
 };
 
 }  // namespace gw::deckflow
