@@ -9,18 +9,26 @@
 #include "gw/deckflow/deck.h"
 #include "gw/ship.h"
 
+namespace {
+// Two motion samples with the sea below every deck-edge point: enough to build the grid.
+gw::deckflow::MotionInput dry_motion(const gw::Ship& ship) {
+  gw::deckflow::MotionInput m;
+  m.t = {0.0, 0.17};
+  for (const auto& p : ship.deck.edge_points) {
+    m.points.push_back(p.r);
+    m.side.push_back(p.side);
+    m.normal.push_back(p.normal);
+  }
+  m.rel_elev.assign(2 * m.points.size(), -1.0);
+  m.water_velocity.assign(2 * m.points.size() * 3, 0.0);
+  return m;
+}
+}  // namespace
+
 TEST(ShipWalls, EveryWallGroupHasPanels) {
   for (const char* name : {"uscg378", "cg47", "container"}) {
     gw::Ship ship = gw::load_ship(std::string(GW_SOURCE_DIR) + "/data/ships/" + name + ".toml");
-    gw::deckflow::MotionInput m;
-    m.t = {0.0, 0.17};
-    for (const auto& p : ship.deck.edge_points) {
-      m.points.push_back(p.r);
-      m.side.push_back(p.side);
-      m.normal.push_back(p.normal);
-    }
-    m.rel_elev.assign(2 * m.points.size(), -1.0);
-    m.water_velocity.assign(2 * m.points.size() * 3, 0.0);
+    const gw::deckflow::MotionInput m = dry_motion(ship);
     std::set<std::string> want;
     for (const auto& w : ship.deck.walls) want.insert(w.group);
     for (int cells : {1500, 3000, 4100}) {
@@ -47,15 +55,7 @@ TEST(ShipWalls, DeckhouseInteriorIsSolid) {
     const auto& poly = ship.deck.solids[0];
     double x0 = 1e300, x1 = -1e300, y1 = 0;
     for (const auto& v : poly) x0 = std::min(x0, v.x()), x1 = std::max(x1, v.x()), y1 = std::max(y1, v.y());
-    gw::deckflow::MotionInput m;
-    m.t = {0.0, 0.17};
-    for (const auto& p : ship.deck.edge_points) {
-      m.points.push_back(p.r);
-      m.side.push_back(p.side);
-      m.normal.push_back(p.normal);
-    }
-    m.rel_elev.assign(2 * m.points.size(), -1.0);
-    m.water_velocity.assign(2 * m.points.size() * 3, 0.0);
+    const gw::deckflow::MotionInput m = dry_motion(ship);
     for (int cells : {1500, 4100}) {
       gw::deckflow::DeckGridOptions o;
       o.target_cells = cells;
