@@ -407,7 +407,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
 #pragma omp simd
       for (int q = 0; q < r8(n); ++q) {
         const double hh = h0[q], hhu = hu0[q], hhv = hv0[q];
-        H[q] = hh, HU[q] = hhu, HV[q] = hhv;
+        H[q] = hh;  // HU, HV are read by the stage-2 update only
         double uu, vv, ww, gg, gr, ee;
         primitives(hh, hhu, hhv, X[q], y, zb[q], f, uu, vv, ww, gg, gr, ee);
         U[q] = uu, V[q] = vv, Wt[q] = ww, G[q] = gg, E[q] = ee;
