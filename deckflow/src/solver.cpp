@@ -56,13 +56,15 @@ inline double mclim(double a, double b) {
   return a * b > 0.0 ? (a > 0.0 ? m : -m) : 0.0;
 }
 
-// HLLC flux with hydrostatic reconstruction on one face, normal direction n, tangential t.
+// Flux with hydrostatic reconstruction on one face, normal direction n, tangential t: the
+// Godunov flux of the two-rarefaction state where the wave at x/t = 0 is a rarefaction or one
+// side is dry, HLLC otherwise.
 // L/R: reconstructed surface eta, depth h, velocities; hc, dz: the cell-centre depth and
 // (face bed - centre bed) of each side, for the centred bed-slope term (Audusse et al. 2004,
 // second order). fnL / fnR: normal-momentum flux as seen by the left / right cell.
 // The expressions are arranged so that mirroring the face (swap sides, negate normal
 // velocities) negates fh and ft and keeps fnL <-> fnR exactly.
-inline void face_flux(double etaL, double hL, double unL, double utL, double hcL, double dzL, double etaR, double hR,
+[[gnu::always_inline]] inline void face_flux(double etaL, double hL, double unL, double utL, double hcL, double dzL, double etaR, double hR,
                       double unR, double utR, double hcR, double dzR, double g, double hdry, double& fh, double& fnL,
                       double& fnR, double& ft, double& smax) {
   const double zL = etaL - hL, zR = etaR - hR;
@@ -90,8 +92,36 @@ inline void face_flux(double etaL, double hL, double unL, double utL, double hcL
   const double fh_hll = ((SR * qL - SL * qR) + SLSR * (hRs - hLs)) * inv;
   const double fn_hll = ((SR * FnL - SL * FnR) + SLSR * (qR - qL)) * inv;
   const bool any = hLs + hRs > 0.0;  // both >= 0; `||` of two masks stops GCC 12's vectoriser
-  const double fh0 = SL >= 0.0 ? qL : (SR <= 0.0 ? qR : fh_hll);
-  const double fn0 = SL >= 0.0 ? FnL : (SR <= 0.0 ? FnR : fn_hll);
+  const double fhe = SL >= 0.0 ? qL : (SR <= 0.0 ? qR : fh_hll);
+  const double fne = SL >= 0.0 ? FnL : (SR <= 0.0 ? FnR : fn_hll);
+  // Two-rarefaction state (Toro 2001, §10.4), sampled at x/t = 0. HLL smears a rarefaction
+  // over the whole fan and hands the water spilling onto a dry bed too much mass for its
+  // momentum (half the exact momentum per unit mass at a dam), which leaves a dry-bed front
+  // several cells behind; this state is exact there. A side shallower than hdry is dry:
+  // its waves collapse onto the front u + 2c (u - 2c) of the other side.
+  const double cLd = wL ? cL : 0.0, cRd = wR ? cR : 0.0, uLd = wL ? unL : 0.0, uRd = wR ? unR : 0.0;
+  const bool both = std::min(hLs, hRs) > hdry;  // masks combined by selects, which vectorise
+  const bool starw = (both ? cstar : 0.0) > 0.0;
+  const double frL = uLd + 2.0 * cLd, frR = uRd - 2.0 * cRd;  // tails of the fans into a dry bed
+  const double tLw = starw ? ustar - cstar : frL, tRw = starw ? ustar + cstar : frR;
+  const double tL = wL ? tLw : frR, tR = wR ? tRw : frL;
+  const double sL = wL ? uLd - cLd : tL, sR = wR ? uRd + cRd : tR;
+  const double cfL = frL * (1.0 / 3.0), cfR = -frR * (1.0 / 3.0);  // sonic points of the fans
+  // Every candidate is computed before the selects: GCC does not if-convert a division that
+  // sits in a branch (it may trap), and the loop would stay scalar.
+  const double ig = 1.0 / g;
+  const double hfL = cfL * cfL * ig, hfR = cfR * cfR * ig, hst = starw ? cstar * cstar * ig : 0.0;
+  const double hr = sL >= 0.0 ? hLs : (tL >= 0.0 ? hfL : (tR > 0.0 ? hst : (sR > 0.0 ? hfR : hRs)));
+  const double ur = sL >= 0.0 ? uLd : (tL >= 0.0 ? cfL : (tR > 0.0 ? ustar : (sR > 0.0 ? -cfR : uRd)));
+  const double qr = hr * ur;
+  // Trusted where the wave on the sampled side of x/t = 0 is a rarefaction (c* <= c of that
+  // side); a shock there (a bore, a jet hitting a wall) is left to HLLC.
+  const double cside = ustar > 0.0 ? cL : (ustar < 0.0 ? cR : std::min(cL, cR));
+  // (a select of two doubles, not of two masks: GCC 12 turns the latter into branches)
+  const double rm = both ? cside - cstar : (std::max(hLs, hRs) > hdry ? 1.0 : -1.0);
+  const bool rare = rm >= 0.0;
+  const double fh0 = rare ? qr : fhe;
+  const double fn0 = rare ? qr * ur + 0.5 * g * hr * hr : fne;
   fh = any ? fh0 : 0.0;
   const double fn = any ? fn0 : 0.0;
   // HLLC contact: the tangential velocity is carried upwind of the mass flux.
@@ -147,6 +177,32 @@ template <bool MC>
 inline double lim(double a, double b) {
   if constexpr (MC) return mclim(a, b);
   else return minmod(a, b);
+}
+
+// Limited slopes of cell b from its neighbours a and c (w: 1 wet, 0 dry, -1 not fluid), with a
+// ghost value for a neighbour that is not wet. A wall: the mirror image of b (same eta and h,
+// normal velocity reversed, tangential kept). A dry cell: it takes part with its own eta and h
+// (h = 0, eta = its bed: face depths stay >= 0, and the scheme stays well balanced for any h
+// slope); its normal velocity is the front speed of the dry-bed Riemann problem, u_b + 2c_b
+// towards the dry side (u_b - 2c_b on the other), its tangential velocity u_b. So the last wet
+// cells of a front keep the velocity rising towards the tip, bounded by the front speed,
+// instead of falling to first order there. UN: u is the face-normal component; gb: g_n of b.
+template <bool MC, bool UN>
+[[gnu::always_inline]] inline void slopes(double wa, double wb, double wc, double ea, double eb, double ec,
+                                          double ha, double hb, double hc, double ua, double ub, double uc,
+                                          double va, double vb, double vc, double gb, double& se, double& sh,
+                                          double& su, double& sv) {
+  const double o = wb > 0.0 ? 1.0 : 0.0;
+  const bool fa = wa >= 0.0, fc = wc >= 0.0, la = wa > 0.0, lc = wc > 0.0;
+  se = o * lim<MC>(eb - (fa ? ea : eb), (fc ? ec : eb) - eb);
+  sh = o * lim<MC>(hb - (fa ? ha : hb), (fc ? hc : hb) - hb);
+  const double c2 = 2.0 * std::sqrt(std::max(gb, 0.0) * hb);
+  const double un = UN ? ub : vb, ut = UN ? vb : ub;
+  const double nga = la ? (UN ? ua : va) : (fa ? un - c2 : -un), ngc = lc ? (UN ? uc : vc) : (fc ? un + c2 : -un);
+  const double tga = la ? (UN ? va : ua) : ut, tgc = lc ? (UN ? vc : uc) : ut;
+  const double sn = o * lim<MC>(un - nga, ngc - un), st = o * lim<MC>(ut - tga, tgc - ut);
+  su = UN ? sn : st;
+  sv = UN ? st : sn;
 }
 
 // Row buffers of one thread for the fused sweep: a ring of 4 rows of primitives, 2 rows of
@@ -399,7 +455,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
         H[q] = hh, HU[q] = hhu, HV[q] = hhv;
         double uu, vv, ww, gg, gr, ee;
         primitives(hh, hhu, hhv, X[q], y, zb[q], f, uu, vv, ww, gg, gr, ee);
-        U[q] = uu, V[q] = vv, Wt[q] = ww, G[q] = gg, E[q] = ee;
+        U[q] = uu, V[q] = vv, Wt[q] = fl[q] > 0.0 ? ww : -1.0, G[q] = gg, E[q] = ee;
         GR[q] = hh > 0.0 ? gr : 1e300;
       }
     } else {
@@ -410,7 +466,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
         H[q] = hh;  // HU, HV are read by the stage-2 update only
         double uu, vv, ww, gg, gr, ee;
         primitives(hh, hhu, hhv, X[q], y, zb[q], f, uu, vv, ww, gg, gr, ee);
-        U[q] = uu, V[q] = vv, Wt[q] = ww, G[q] = gg, E[q] = ee;
+        U[q] = uu, V[q] = vv, Wt[q] = fl[q] > 0.0 ? ww : -1.0, G[q] = gg, E[q] = ee;
         GR[q] = hh > 0.0 ? gr : 1e300;
       }
     }
@@ -449,17 +505,15 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     const double* __restrict va = B.v[a];
     const double* __restrict vb = B.v[b];
     const double* __restrict vc = B.v[c];
+    const double* __restrict gb = B.gn[b];
     double* __restrict se = B.se[s];
     double* __restrict sh = B.sh[s];
     double* __restrict su = B.su[s];
     double* __restrict sv = B.sv[s];
 #pragma omp simd
     for (int q = q0; q < q0 + r8(q1 - q0 + 1); ++q) {
-      const double o = wa[q] * wb[q] * wc[q];
-      se[q] = o * lim<MC>(eb[q] - ea[q], ec[q] - eb[q]);
-      sh[q] = o * lim<MC>(hb[q] - ha[q], hc[q] - hb[q]);
-      su[q] = o * lim<MC>(ub[q] - ua[q], uc[q] - ub[q]);
-      sv[q] = o * lim<MC>(vb[q] - va[q], vc[q] - vb[q]);
+      slopes<MC, false>(wa[q], wb[q], wc[q], ea[q], eb[q], ec[q], ha[q], hb[q], hc[q], ua[q], ub[q], uc[q], va[q], vb[q],
+                        vc[q], gb[q], se[q], sh[q], su[q], sv[q]);
     }
   };
 
@@ -527,11 +581,8 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     if constexpr (MUSCL) {
 #pragma omp simd
       for (int q = 1; q < 1 + r8(n - 2); ++q) {
-        const double o = w[q - 1] * w[q] * w[q + 1];
-        se[q] = o * lim<MC>(e[q] - e[q - 1], e[q + 1] - e[q]);
-        sh[q] = o * lim<MC>(h[q] - h[q - 1], h[q + 1] - h[q]);
-        su[q] = o * lim<MC>(u[q] - u[q - 1], u[q + 1] - u[q]);
-        sv[q] = o * lim<MC>(v[q] - v[q - 1], v[q + 1] - v[q]);
+        slopes<MC, true>(w[q - 1], w[q], w[q + 1], e[q - 1], e[q], e[q + 1], h[q - 1], h[q], h[q + 1], u[q - 1], u[q],
+                         u[q + 1], v[q - 1], v[q], v[q + 1], g[q], se[q], sh[q], su[q], sv[q]);
       }
     }
     double* __restrict fh = B.xfh;

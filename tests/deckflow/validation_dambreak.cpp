@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "gw/deckflow/scenario.h"
 #include "helpers.h"
@@ -95,20 +96,21 @@ RitterRun ritter(int cells) {
 }  // namespace
 
 TEST(DamBreak, RitterDryBed) {
-  const RitterRun a = ritter(100), b = ritter(200), c = ritter(400);
-  for (const auto* r : {&a, &b, &c}) EXPECT_GE(r->hmin, 0.0);
+  std::vector<RitterRun> r;
+  for (int n : {100, 200, 400, 800, 1600}) r.push_back(ritter(n));
+  for (const auto& x : r) EXPECT_GE(x.hmin, 0.0);
   // L1 error falls at least first order under refinement (ratio >= 2 per halving of dx).
-  EXPECT_GE(a.l1 / b.l1, 2.0) << a.l1 << " " << b.l1;
-  EXPECT_GE(b.l1 / c.l1, 2.0) << b.l1 << " " << c.l1;
+  for (size_t k = 0; k + 1 < r.size(); ++k) EXPECT_GE(r[k].l1 / r[k + 1].l1, 2.0) << r[k].l1 << " " << r[k + 1].l1;
   // Front where h = eps h0, eps = 0.002: exact x_eps = (2 c0 - 3 sqrt(g eps h0)) t = 18.48 m
-  // (benchmarks.md). Target 2 cells; this scheme lags by about 6 cells at every resolution
-  // (the front position converges first order, with the constant of a MUSCL-MC scheme; an
-  // independent numpy implementation, scripts/ritter_reference.py, lags 6.3 cells at 200
-  // and 400 cells too: docs/deckflow.md). Asserted: within 7 cells and converging in metres.
+  // (benchmarks.md); target 2 cells. The thin tail beyond x_eps is 3 sqrt(g eps h0) t = 1.33 m
+  // long: 5 cells at 200 cells, 21 at 800. Measured lag 2.8 / 3.3 / 2.5 / 1.0 / 0.9 cells at
+  // 100 ... 1600 cells (docs/deckflow.md): asserted within 2 cells from 800 cells on, within
+  // 4 cells on the coarser grids.
   const double xe = (2 * std::sqrt(g * 10.0) - 3 * std::sqrt(g * 0.002 * 10.0)) * 1.0;
-  EXPECT_NEAR(b.front, xe, 7 * b.dx) << "front " << b.front;
-  EXPECT_NEAR(c.front, xe, 7 * c.dx) << "front " << c.front;
-  EXPECT_LT(std::abs(c.front - xe), std::abs(a.front - xe));
+  for (size_t k = 0; k < r.size(); ++k) {
+    const double tol = (k >= 3 ? 2.0 : 4.0) * r[k].dx;
+    EXPECT_NEAR(r[k].front, xe, tol) << "front " << r[k].front << " at dx " << r[k].dx;
+  }
   // Exact values at t = 1 s (benchmarks.md): h(0) = 4.444 m.
   EXPECT_NEAR(ritter_h(0.0, 1.0, 10.0), 4.444, 1e-3);
 }
