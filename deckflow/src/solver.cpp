@@ -180,13 +180,15 @@ inline double lim(double a, double b) {
 }
 
 // Limited slopes of cell b from its neighbours a and c (w: 1 wet, 0 dry, -1 not fluid), with a
-// ghost value for a neighbour that is not wet. A wall: the mirror image of b (same eta and h,
-// normal velocity reversed, tangential kept). A dry cell: it takes part with its own eta and h
-// (h = 0, eta = its bed: face depths stay >= 0, and the scheme stays well balanced for any h
-// slope); its normal velocity is the front speed of the dry-bed Riemann problem, u_b + 2c_b
-// towards the dry side (u_b - 2c_b on the other), its tangential velocity u_b. So the last wet
-// cells of a front keep the velocity rising towards the tip, bounded by the front speed,
-// instead of falling to first order there. UN: u is the face-normal component; gb: g_n of b.
+// ghost value for a neighbour that is not wet. A wall: the mirror image of b for eta and h (no
+// slope towards it), and no velocity slopes (extrapolating velocities towards a wall or an
+// open deck edge only shortened the time step of the deck runs). A dry cell: it takes part
+// with its own eta and h (h = 0, eta = its bed: face depths stay >= 0, and the scheme stays well
+// balanced for any h slope); its normal velocity is the front speed of the dry-bed Riemann
+// problem, u_b + 2c_b towards the dry side (u_b - 2c_b on the other), its tangential velocity
+// u_b. So the last wet cells of a front keep the velocity rising towards the tip, bounded by
+// the front speed, instead of falling to first order there. UN: u is the face-normal
+// component; gb: g_n of b.
 template <bool MC, bool UN>
 [[gnu::always_inline]] inline void slopes(double wa, double wb, double wc, double ea, double eb, double ec,
                                           double ha, double hb, double hc, double ua, double ub, double uc,
@@ -198,9 +200,10 @@ template <bool MC, bool UN>
   sh = o * lim<MC>(hb - (fa ? ha : hb), (fc ? hc : hb) - hb);
   const double c2 = 2.0 * std::sqrt(std::max(gb, 0.0) * hb);
   const double un = UN ? ub : vb, ut = UN ? vb : ub;
-  const double nga = la ? (UN ? ua : va) : (fa ? un - c2 : -un), ngc = lc ? (UN ? uc : vc) : (fc ? un + c2 : -un);
+  const double nga = la ? (UN ? ua : va) : un - c2, ngc = lc ? (UN ? uc : vc) : un + c2;
   const double tga = la ? (UN ? va : ua) : ut, tgc = lc ? (UN ? vc : uc) : ut;
-  const double sn = o * lim<MC>(un - nga, ngc - un), st = o * lim<MC>(ut - tga, tgc - ut);
+  const double ov = fa ? (fc ? o : 0.0) : 0.0;
+  const double sn = ov * lim<MC>(un - nga, ngc - un), st = ov * lim<MC>(ut - tga, tgc - ut);
   su = UN ? sn : st;
   sv = UN ? st : sn;
 }
