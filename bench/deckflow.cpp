@@ -162,13 +162,14 @@ gw::DeckModel cg47_like_deck() {
 // The deck-flow computation of run_deck() alone (no recording of fields and panel series):
 // the same grid, parameters and motion, advance_to() through every motion time. Returns the
 // wall time of the time loop.
-double deck_solver_only(const gw::DeckModel& deck, const fs::path& motion, long& substeps, Timing& timing, double& cpu) {
+double deck_solver_only(const gw::DeckModel& deck, const fs::path& motion, int threads, long& substeps, Timing& timing,
+                        double& cpu) {
   MotionInput mi = read_motion(motion);
   DeckGridOptions go;
   go.target_cells = 2500;
   Domain dom = build_deck_domain(deck, mi, go);
   Params p;
-  p.threads = 1;
+  p.threads = threads;
   p.h_valid_max = 0.55 * 16.0 * std::max(dom.dx, dom.dy) / (2 * gw::units::pi);  // as run_deck()
   MotionEnvironment env(mi);
   Solver s(dom, p, env);
@@ -197,7 +198,8 @@ int main(int argc, char** argv) {
   // bench_deckflow [deck run duration s, default 1800] [all | dam | dam1 (1 thread only) | deck | solver (deck run without recording only)]
   const double duration = argc > 1 ? std::atof(argv[1]) : 1800.0;
   const std::string what = argc > 2 ? argv[2] : "all";
-  std::printf("deckflow benchmarks (2nd order MUSCL-MC + HLLC + hydrostatic reconstruction + SSP-RK2, double)\n");
+  std::printf("deckflow benchmarks (2nd order MUSCL-MC, two-rarefaction Godunov / HLLC flux, hydrostatic reconstruction, "
+              "SSP-RK2, double)\n");
   double load[3] = {0, 0, 0};
   if (FILE* f = std::fopen("/proc/loadavg", "r")) {
     if (std::fscanf(f, "%lf %lf %lf", &load[0], &load[1], &load[2]) != 3) load[0] = -1;
@@ -245,7 +247,7 @@ int main(int argc, char** argv) {
   long subs = 0;
   Timing ts;
   double cpu = 0;
-  const double es = deck_solver_only(deck, motion, subs, ts, cpu);
+  const double es = deck_solver_only(deck, motion, 1, subs, ts, cpu);
   std::printf("%.0f-s deck run, solver only (the same run without recording, 1 thread): %.2f s wall, %.2f s CPU (goal "
               "<= 5 s for 1800 s), %ld sub-steps: %.1f us per sub-step, active box %.0f cells on average\n",
               duration, es, cpu, subs, 1e6 * es / double(std::max(subs, 1L)), ts.box_cells / double(std::max(subs, 1L)));
@@ -254,6 +256,15 @@ int main(int argc, char** argv) {
               ts.sweep, ts.box_cells / ts.sweep / 1e6, ts.boundary, ts.loads, ts.other);
   std::printf("FIGURE %.0f-s CG47-like deck run (solver): %.2f s wall, %.2f s CPU (goal <= 5 s for 1800 s)\n", duration,
               es, cpu);
+  {
+    long subs2 = 0;
+    Timing ts2;
+    double cpu2 = 0;
+    const double es2 = deck_solver_only(deck, motion, 2, subs2, ts2, cpu2);
+    std::printf("FIGURE %.0f-s CG47-like deck run (solver, 2 threads): %.2f s wall (%.2f x the 1-thread wall time), %ld "
+                "sub-steps\n",
+                duration, es2, es2 / es, subs2);
+  }
   if (what != "solver") std::printf("FIGURE %.0f-s CG47-like deck run with recording (run_deck, no file): %.2f s wall\n", duration, el);
   if (what == "solver") {
     fs::remove(motion);
