@@ -325,10 +325,10 @@ void set_forcing(Impl& m, const Params& p, const Environment& env, double t) {
 // Boundary faces of the active box (exact Riemann solutions) on the stage state: U0, or
 // (stage 2) U1 formed from U0 and L(U0) exactly as the sweep forms it. Fixed order.
 void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, bool s2, double dt, StageOut& so,
-                    double& bs) {
+                    double& bsx, double& bsy) {
   if (env.n_edge_points() > 0) env.edge(t, m.elev.data(), m.evx.data(), m.evy.data());
   const Forcing& fc = m.fc;
-  bs = 0;
+  bsx = bsy = 0;
   for (int j = m.r0; j <= m.r1; ++j)
     for (int e = m.crow_s[j]; e < m.crow_s[j + 1]; ++e) {
       const int n = m.crow[e];
@@ -398,8 +398,9 @@ void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, 
       const double vol = qo * m.blen[size_t(n)];
       if (vol > 0) so.out += vol;
       else so.in -= vol;
-      // Boundary wave speeds (the wall and edge states move at most at |un| + 2c).
-      bs = std::max(bs, std::max(std::abs(un), std::abs(f.in_un)) + 2.0 * std::sqrt(g * std::max(h, hext)));
+      // Boundary wave speeds (the wall and edge states move at most at |un| + 2c), per direction.
+      const double sb = std::max(std::abs(un), std::abs(f.in_un)) + 2.0 * std::sqrt(g * std::max(h, hext));
+      (f.dir == 0 ? bsx : bsy) = std::max(f.dir == 0 ? bsx : bsy, sb);
     }
 }
 
@@ -739,8 +740,8 @@ void sweep_all(Impl& m, const Domain& d, double dt) {
 StageOut stage(Impl& m, const Domain& d, const Params& p, const Environment& env, double t, bool s2, double dt) {
   StageOut so;
   set_forcing(m, p, env, t);
-  double bs = 0;
-  boundary_faces(m, d, env, t, s2, dt, so, bs);
+  double bsx = 0, bsy = 0;
+  boundary_faces(m, d, env, t, s2, dt, so, bsx, bsy);
   m.lap(m.timing.boundary);
   const int rows = m.r1 - m.r0 + 1;
   const int nb = std::max(1, std::min(m.nt, rows / 16));
@@ -766,8 +767,9 @@ StageOut stage(Impl& m, const Domain& d, const Params& p, const Environment& env
       so.hmax = std::max(so.hmax, m.row_hmax[r]);
       so.hsum += m.row_hsum[r];
     }
-  // Boundary faces: their states move at most at |un| + 2c; a cell may have two of them.
-  so.rate = std::max(sx / d.dx + sy / d.dy, bs * (1.0 / d.dx + 1.0 / d.dy));
+  // A bound on every cell's max|S_x|/dx + max|S_y|/dy over its own faces, boundary faces
+  // (whose states move at most at |un| + 2c) included in their direction.
+  so.rate = std::max(sx, bsx) / d.dx + std::max(sy, bsy) / d.dy;
   m.lap(m.timing.sweep);
   return so;
 }
