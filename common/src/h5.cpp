@@ -348,6 +348,19 @@ std::vector<double> Reader::read_f64(const std::string& p, Dims* d, int r) const
 std::vector<float> Reader::read_f32(const std::string& p, Dims* d, int r) const {
   return from_bytes<float>(read_raw(p, H5T_NATIVE_FLOAT, sizeof(float), d, r));
 }
+std::vector<double> Reader::read_f32_or_f64(const std::string& p, Dims* d, int r) const {
+  if (!has(p)) throw BadFile(path_.string(), "missing dataset " + p, schema_->make_target);
+  {
+    Handle ds(H5Dopen2(file_.get(), p.c_str(), H5P_DEFAULT), H5Dclose);
+    if (!ds) throw BadFile(path_.string(), p + " is not a dataset", schema_->make_target);
+    Handle ftype(H5Dget_type(ds.get()), H5Tclose);
+    const size_t size = H5Tget_size(ftype.get());
+    if (H5Tget_class(ftype.get()) != H5T_FLOAT || (size != 4 && size != 8))
+      throw BadFile(path_.string(), "dataset " + p + " is not f32 or f64", schema_->make_target);
+  }
+  // H5Dread into a double memory type converts f32 on the fly.
+  return from_bytes<double>(read_raw(p, H5T_NATIVE_DOUBLE, sizeof(double), d, r));
+}
 std::vector<int32_t> Reader::read_i32(const std::string& p, Dims* d, int r) const {
   return from_bytes<int32_t>(read_raw(p, H5T_NATIVE_INT32, sizeof(int32_t), d, r));
 }

@@ -101,6 +101,10 @@ class Reader {
   // Reads a whole dataset; expected_rank >= 0 is checked; BadFile on mismatch.
   std::vector<double> read_f64(const std::string& path, Dims* dims = nullptr, int expected_rank = -1) const;
   std::vector<float> read_f32(const std::string& path, Dims* dims = nullptr, int expected_rank = -1) const;
+  // A floating-point dataset stored in single (f32) or double (f64) precision, returned as
+  // double (f32 -> f64 is exact); BadFile for any other element type. For series a schema
+  // version moved from f64 to f32, so one reader serves the old and the new files.
+  std::vector<double> read_f32_or_f64(const std::string& path, Dims* dims = nullptr, int expected_rank = -1) const;
   std::vector<int32_t> read_i32(const std::string& path, Dims* dims = nullptr, int expected_rank = -1) const;
   std::vector<uint8_t> read_u8(const std::string& path, Dims* dims = nullptr, int expected_rank = -1) const;
   std::vector<std::string> read_strings(const std::string& path) const;
