@@ -7,6 +7,24 @@
 
 namespace gw::deckflow {
 
+Recorder::Recorder(const Solver& s, int field_every, size_t n_time)
+    : s_(s), every_(field_every < 1 ? 1 : field_every) {
+  if (n_time == 0) return;
+  const size_t ncell = size_t(s.domain().nx) * size_t(s.domain().ny);
+  const size_t nfield = (n_time + size_t(every_) - 1) / size_t(every_);
+  const size_t nwall = s.domain().wall_panels.size();
+  t_.reserve(n_time);
+  ft_.reserve(nfield);
+  for (auto* v : {&fh_, &fhu_, &fhv_}) v->reserve(nfield * ncell);
+  deck_f_.reserve(n_time * s.deck_cells().size());
+  wall_f_.reserve(n_time * nwall);
+  wall_w_.reserve(n_time * nwall);
+  for (auto* v : {&vol_, &in_, &out_, &clip_, &film_, &maxd_, &mingn_}) v->reserve(n_time);
+  dex_.reserve(n_time);
+  gnn_.reserve(n_time);
+  subs_.reserve(n_time);
+}
+
 void Recorder::record() {
   const Domain& d = s_.domain();
   const IntervalStats& st = s_.interval();
@@ -60,28 +78,32 @@ void Recorder::write(h5::Writer& w, const std::string& case_name,
   w.write("/fields/h", fh_.data(), {nf, ny, nx}, true);
   w.write("/fields/hu", fhu_.data(), {nf, ny, nx}, true);
   w.write("/fields/hv", fhv_.data(), {nf, ny, nx}, true);
-  // deck
+  // Panel series: f32, each value the double result rounded once; one buffer serves them all.
+  std::vector<float> buf;
+  auto series = [&](const std::string& path, size_t np, auto value) {
+    buf.resize(nt * np);
+    for (size_t k = 0; k < nt; ++k)
+      for (size_t q = 0; q < np; ++q) buf[k * np + q] = float(value(k, q));
+    w.write(path, buf.data(), {nt, np}, true);
+  };
   {
     const size_t np = s_.deck_cells().size();
     const double A = d.dx * d.dy;
-    std::vector<double> area(np, A), ctr(np * 3), nrm(np * 3, 0.0), p(nt * np), wa(nt * np), pw(nt * np);
+    std::vector<double> area(np, A), ctr(np * 3), nrm(np * 3, 0.0);
     for (size_t n = 0; n < np; ++n) {
       const int c = s_.deck_cells()[n];
       ctr[3 * n] = d.xc(c % d.nx), ctr[3 * n + 1] = d.yc(c / d.nx), ctr[3 * n + 2] = d.zb[c];
       nrm[3 * n + 2] = 1.0;
     }
-    for (size_t k = 0; k < nt * np; ++k) {
-      p[k] = deck_f_[k] / A;
-      wa[k] = deck_f_[k] > 0 ? A : 0.0;
-      pw[k] = deck_f_[k] > 0 ? deck_f_[k] / A : 0.0;
-    }
     w.write("/surfaces/deck/panel_area", area);
     w.write("/surfaces/deck/panel_center", ctr.data(), {np, 3});
     w.write("/surfaces/deck/panel_normal", nrm.data(), {np, 3});
-    w.write("/surfaces/deck/force", deck_f_.data(), {nt, np}, true);
-    w.write("/surfaces/deck/pressure", p.data(), {nt, np}, true);
-    w.write("/surfaces/deck/wetted_area", wa.data(), {nt, np}, true);
-    w.write("/surfaces/deck/pressure_wetted", pw.data(), {nt, np}, true);
+    auto F = [&](size_t k, size_t q) { return deck_f_[k * np + q]; };
+    series("/surfaces/deck/force", np, F);
+    series("/surfaces/deck/pressure", np, [&](size_t k, size_t q) { return F(k, q) / A; });
+    series("/surfaces/deck/wetted_area", np, [&](size_t k, size_t q) { return F(k, q) > 0 ? A : 0.0; });
+    // No deck pressure_wetted: a wet cell is wetted over its full area, so it would repeat
+    // pressure bit for bit (a quarter of a ship run's file; schema note).
   }
   const size_t nw = d.wall_panels.size();
   for (size_t g = 1; g < d.groups.size(); ++g) {
@@ -91,28 +113,23 @@ void Recorder::write(h5::Writer& w, const std::string& case_name,
     if (idx.empty()) continue;
     const size_t np = idx.size();
     const std::string base = "/surfaces/" + d.groups[g] + "/";
-    std::vector<double> area(np), ctr(np * 3), nrm(np * 3), f(nt * np), p(nt * np), wa(nt * np), pw(nt * np);
+    std::vector<double> area(np), ctr(np * 3), nrm(np * 3);
     std::vector<std::string> names;
     for (size_t q = 0; q < np; ++q) {
       const Panel& P = d.wall_panels[idx[q]];
       area[q] = P.length * P.height;
       for (int c = 0; c < 3; ++c) ctr[3 * q + c] = P.centre[c], nrm[3 * q + c] = P.normal[c];
       if (idx[q] < wall_panel_names.size()) names.push_back(wall_panel_names[idx[q]]);
-      for (size_t k = 0; k < nt; ++k) {
-        const double F = wall_f_[k * nw + idx[q]], W = wall_w_[k * nw + idx[q]];
-        f[k * np + q] = F;
-        p[k * np + q] = area[q] > 0 ? F / area[q] : 0.0;
-        wa[k * np + q] = W;
-        pw[k * np + q] = W > 0 ? F / W : 0.0;
-      }
     }
     w.write(base + "panel_area", area);
     w.write(base + "panel_center", ctr.data(), {np, 3});
     w.write(base + "panel_normal", nrm.data(), {np, 3});
-    w.write(base + "force", f.data(), {nt, np}, true);
-    w.write(base + "pressure", p.data(), {nt, np}, true);
-    w.write(base + "wetted_area", wa.data(), {nt, np}, true);
-    w.write(base + "pressure_wetted", pw.data(), {nt, np}, true);
+    auto F = [&](size_t k, size_t q) { return wall_f_[k * nw + idx[q]]; };
+    auto W = [&](size_t k, size_t q) { return wall_w_[k * nw + idx[q]]; };
+    series(base + "force", np, F);
+    series(base + "pressure", np, [&](size_t k, size_t q) { return area[q] > 0 ? F(k, q) / area[q] : 0.0; });
+    series(base + "wetted_area", np, W);
+    series(base + "pressure_wetted", np, [&](size_t k, size_t q) { return W(k, q) > 0 ? F(k, q) / W(k, q) : 0.0; });
     if (names.size() == np) w.write(base + "panel_name", names);
   }
   w.write("/budget/volume", vol_);

@@ -350,7 +350,7 @@ ScenarioResult run_scenario(const Scenario& sc, const RunOptions& opt, const Pro
   if (sc.at_rest) s.set_at_rest(sc.level);
   else s.set_state(sc.h0, sc.hu0, sc.hv0);
   ScenarioResult r;
-  Recorder rec(s, opt.field_every);
+  Recorder rec(s, opt.field_every, sc.times.size());
   std::vector<double> wf, ww;
   auto sample = [&]() {
     r.t.push_back(s.time());

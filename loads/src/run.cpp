@@ -205,7 +205,8 @@ int run(const Options& o) {
   if (!(o.peaks.threshold_fraction > 0 && o.peaks.threshold_fraction < 1))
     throw BadInput("command line", "--threshold-fraction", "a fraction in (0, 1)");
   const std::string rebuild = "make -f Makefile.pipeline deckflow";
-  h5::Reader in(o.deckflow, "greenwater.deckflow");
+  // Version 1 stored the panel series as f64, version 2 as f32: read_f32_or_f64 serves both.
+  h5::Reader in(o.deckflow, "greenwater.deckflow", 1);
   const fs::path& f = o.deckflow;
   h5::Dims td;
   const auto time = in.read_f64("/time", &td, 1);
@@ -245,8 +246,8 @@ int run(const Options& o) {
     in.expect_dims(b + "/force", {nt, np});
     gr.center = in.read_f64(b + "/panel_center");
     gr.normal = in.read_f64(b + "/panel_normal");
-    gr.pressure = in.read_f64(b + "/pressure");
-    gr.force = in.read_f64(b + "/force");
+    gr.pressure = in.read_f32_or_f64(b + "/pressure");
+    gr.force = in.read_f32_or_f64(b + "/force");
     for (const auto& [ds, v] : {std::pair<std::string, const std::vector<double>*>{"/panel_area", &gr.area},
                                 {"/panel_center", &gr.center},
                                 {"/panel_normal", &gr.normal},

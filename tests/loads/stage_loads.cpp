@@ -69,8 +69,11 @@ std::vector<std::string> written(const std::map<std::string, std::map<std::strin
   return v;
 }
 
+// Schema version 2 stores the panel series as f32; version = 1 rewrites them as f64 (the
+// exact doubles, as version 1 files held them) and stamps the file version 1.
 void write_deckflow(const fs::path& p, bool with_deck = true,
-                    const std::function<void(h5::Writer&)>& extra = nullptr) {
+                    const std::function<void(h5::Writer&)>& extra = nullptr, int version = 2) {
+  std::map<std::string, std::vector<double>> exact;
   h5::Writer w(p, "greenwater.deckflow", Provenance::make("test", "test"));
   std::vector<double> t(NT);
   for (size_t i = 0; i < NT; ++i) t[i] = DT * double(i);
@@ -100,8 +103,11 @@ void write_deckflow(const fs::path& p, bool with_deck = true,
     w.write(b + "/panel_area", area);
     w.write(b + "/panel_center", center.data(), {np, 3});
     w.write(b + "/panel_normal", normal.data(), {np, 3});
-    w.write(b + "/pressure", pr.data(), {NT, np}, true);
-    w.write(b + "/force", fo.data(), {NT, np}, true);
+    const std::vector<float> pr32(pr.begin(), pr.end()), fo32(fo.begin(), fo.end());
+    w.write(b + "/pressure", pr32.data(), {NT, np}, true);
+    w.write(b + "/force", fo32.data(), {NT, np}, true);
+    exact[b + "/pressure"] = pr;
+    exact[b + "/force"] = fo;
   };
   group("bulwark_stbd", {0.5, 0.7}, {0, -1, 0, 0, -1, 0}, 1e5, true);
   if (with_deck) group("deck", {1.0, 2.0, 3.0}, {0, 0, 1, 0, 0, 1, 0, 0, 1}, 1e4, false);
@@ -110,6 +116,23 @@ void write_deckflow(const fs::path& p, bool with_deck = true,
   if (extra) extra(w);
   gw::testing::fill_required(w, written(gs), {{"n_time", NT}}, gs);
   w.commit();
+  if (version == 2) return;
+  hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  for (const auto& [ds, v] : exact) {
+    H5Ldelete(f, ds.c_str(), H5P_DEFAULT);
+    const hsize_t dims[2] = {NT, v.size() / NT};
+    hid_t sp = H5Screate_simple(2, dims, nullptr);
+    hid_t d = H5Dcreate2(f, ds.c_str(), H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    H5Dclose(d);
+    H5Sclose(sp);
+  }
+  const int64_t ver = version;
+  hid_t a = H5Aopen(f, "schema_version", H5P_DEFAULT);
+  H5Awrite(a, H5T_NATIVE_INT64, &ver);
+  H5Aclose(a);
+  H5Fclose(f);
 }
 
 // Constant accelerations a_y = 1.25 g, a_z = 0.98 g, no rotation, and a submergence of 4.5 m
@@ -147,7 +170,8 @@ TEST(LoadsStage, IntegralsStatisticsAndSplit) {
   h5::Reader df(d / "deckflow.h5", "greenwater.deckflow");
   for (const std::string g : {"bulwark_stbd", "deck"}) {
     const std::string b = "/surfaces/" + g;
-    auto f = df.read_f64(b + "/force"), pr = df.read_f64(b + "/pressure"), n = df.read_f64(b + "/panel_normal");
+    auto f = df.read_f32_or_f64(b + "/force"), pr = df.read_f32_or_f64(b + "/pressure"),
+         n = df.read_f64(b + "/panel_normal");
     const size_t np = df.dims(b + "/panel_area")[0];
     auto fn = in.read_f64(b + "/normal_force"), fv = in.read_f64(b + "/force_vector"),
          pm = in.read_f64(b + "/max_pressure");
@@ -209,7 +233,8 @@ TEST(LoadsStage, BadInput) {
   {
     // Pressure with the wrong number of panels.
     h5::Writer w(d / "dims.h5", "greenwater.deckflow", Provenance::make("test", "test"));
-    std::vector<double> t = {0, 1}, a = {1, 1}, c(6, 0.0), p(6, 0.0);
+    std::vector<double> t = {0, 1}, a = {1, 1}, c(6, 0.0);
+    std::vector<float> p(6, 0.0f);
     w.write("/time", t);
     w.write("/surfaces/deck/panel_area", a);
     w.write("/surfaces/deck/panel_center", c.data(), {2, 3});
@@ -221,7 +246,8 @@ TEST(LoadsStage, BadInput) {
   }
   {
     h5::Writer w(d / "nan.h5", "greenwater.deckflow", Provenance::make("test", "test"));
-    std::vector<double> t = {0, 1}, a = {1}, c = {0, 0, 1}, p = {0, NAN};
+    std::vector<double> t = {0, 1}, a = {1}, c = {0, 0, 1};
+    std::vector<float> p = {0, NAN};
     w.write("/time", t);
     w.write("/surfaces/deck/panel_area", a);
     w.write("/surfaces/deck/panel_center", c.data(), {1, 3});
@@ -232,6 +258,7 @@ TEST(LoadsStage, BadInput) {
     w.commit();
   }
   write_deckflow(d / "good.h5", false);
+  write_deckflow(d / "future.h5", false, nullptr, 3);  // a version this build does not know
   {
     auto n = fs::file_size(d / "good.h5");
     std::ifstream in(d / "good.h5", std::ios::binary);
@@ -250,6 +277,7 @@ TEST(LoadsStage, BadInput) {
       {"--deckflow " + (d / "nan.h5").string(), 4, "non-finite"},
       {"--deckflow " + (d / "truncated.h5").string(), 4, "truncated.h5"},
       {"--deckflow " + (d / "missing.h5").string(), 4, "no such file"},
+      {"--deckflow " + (d / "future.h5").string(), 4, "version 3, this build reads version 1..2"},
       {"--deckflow " + (d / "good.h5").string() + " --motion " + (d / "corrupt.h5").string(), 4, "corrupt.h5"},
       {"--deckflow " + (d / "good.h5").string() + " --atm imperial", 3, "--atm"},
   };
@@ -261,6 +289,47 @@ TEST(LoadsStage, BadInput) {
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
     for (const char* f : {"loads.h5", "loads.h5.tmp", "l.csv", "l.csv.tmp"}) EXPECT_FALSE(fs::exists(d / f)) << f;
   }
+}
+
+TEST(LoadsStage, ReadsSchemaVersion1) {
+  // deckflow.h5 version 1 (panel series f64) and version 2 (f32) of the same loads: loads reads
+  // both; the results differ only by the f32 rounding of the inputs (2^-24 relative each).
+  auto d = tmpdir("v1");
+  write_deckflow(d / "v1.h5", true, nullptr, 1);
+  write_deckflow(d / "v2.h5", true, nullptr, 2);
+  {
+    h5::Reader v1(d / "v1.h5", "greenwater.deckflow", 1);
+    EXPECT_EQ(v1.version(), 1);
+    gw::h5::Handle h(H5Dopen2(v1.file(), "/surfaces/deck/force", H5P_DEFAULT), H5Dclose);
+    gw::h5::Handle ty(H5Dget_type(h.get()), H5Tclose);
+    EXPECT_EQ(H5Tget_size(ty.get()), 8u);  // the fixture really wrote an f64 series
+  }
+  for (const char* v : {"v1", "v2"}) {
+    auto r = run(std::string("--deckflow ") + (d / (std::string(v) + ".h5")).string() + " -q --out " +
+                     (d / (std::string("loads_") + v + ".h5")).string(),
+                 d);
+    ASSERT_EQ(r.code, 0) << v << ": " << r.err;
+  }
+  h5::Reader a(d / "loads_v1.h5", "greenwater.loads"), b(d / "loads_v2.h5", "greenwater.loads");
+  for (const std::string g : {"bulwark_stbd", "deck"}) {
+    const std::string s = "/surfaces/" + g;
+    const auto fa = a.read_f64(s + "/normal_force"), fb = b.read_f64(s + "/normal_force");
+    const auto pa = a.read_f64(s + "/max_pressure"), pb = b.read_f64(s + "/max_pressure");
+    ASSERT_EQ(fa.size(), NT);
+    ASSERT_EQ(fb.size(), NT);
+    double fmax = 0;
+    for (size_t k = 0; k < NT; ++k) {
+      fmax = std::max(fmax, fa[k]);
+      // A sum of non-negative terms each rounded to f32: relative error <= 2^-24 (+ sum round-off).
+      EXPECT_NEAR(fb[k], fa[k], 1e-7 * fa[k] + 1e-12) << g << " " << k;
+      EXPECT_NEAR(pb[k], pa[k], 0x1p-24 * pa[k]) << g << " " << k;
+    }
+    EXPECT_GT(fmax, 0.0);
+    EXPECT_EQ(a.read_i32(s + "/stats/max_pressure/count"), b.read_i32(s + "/stats/max_pressure/count"));
+  }
+  // The spike, an integer number of Pa below 2^24, is exact in f32.
+  EXPECT_EQ(a.read_f64("/surfaces/bulwark_stbd/max_pressure")[I_PEAK], P_PEAK);
+  EXPECT_EQ(b.read_f64("/surfaces/bulwark_stbd/max_pressure")[I_PEAK], P_PEAK);
 }
 
 TEST(LoadsStage, SplitFromDeckflowCopies) {

@@ -6,7 +6,7 @@ namespace gw::schema {
 FileSchema deckflow_schema() {
   FileSchema s;
   s.name = "greenwater.deckflow";
-  s.version = 1;
+  s.version = 2;
   s.producer = "deckflow";
   s.make_target = "make -f Makefile.pipeline deckflow";
   s.description = "Shallow-water flow on deck and the loads it puts on the deck surface groups.";
@@ -16,16 +16,20 @@ FileSchema deckflow_schema() {
       {"/surfaces/{group}/panel_center", "f64", "[n_panel, 3]", "m", "body", "panel centroid"},
       {"/surfaces/{group}/panel_normal", "f64", "[n_panel, 3]", "1", "body",
        "unit normal pointing from the structure into the water (wetted side); the load on the panel is -p A n"},
-      {"/surfaces/{group}/pressure", "f64", "[n_time, n_panel]", "Pa", "none",
+      {"/surfaces/{group}/pressure", "f32", "[n_time, n_panel]", "Pa", "none",
        "panel pressure = panel normal force / full panel area, gauge; the maximum over the sub-steps of the "
-       "motion step ending at /time"},
-      {"/surfaces/{group}/force", "f64", "[n_time, n_panel]", "N", "none",
-       "panel normal force (>= 0 pushes on the structure), maximum over the sub-steps"},
-      {"/surfaces/{group}/wetted_area", "f64", "[n_time, n_panel]", "m^2", "none",
+       "motion step ending at /time; single precision (see notes)"},
+      {"/surfaces/{group}/force", "f32", "[n_time, n_panel]", "N", "none",
+       "panel normal force (>= 0 pushes on the structure), maximum over the sub-steps; single precision"},
+      {"/surfaces/{group}/wetted_area", "f32", "[n_time, n_panel]", "m^2", "none",
        "wetted part of the panel at the sub-step of the maximum force (deck: the full area where h > 0; walls: "
-       "face length x min(wall-face depth h*, wall height))"},
-      {"/surfaces/{group}/pressure_wetted", "f64", "[n_time, n_panel]", "Pa", "none",
-       "panel normal force / wetted area at the same sub-step (0 where dry): the mean pressure on the wetted part"},
+       "face length x min(wall-face depth h*, wall height)); single precision"},
+      {"/surfaces/{group}/pressure_wetted", "f32", "[n_time, n_panel]", "Pa", "none",
+       "panel normal force / wetted area at the same sub-step (0 where dry): the mean pressure on the wetted "
+       "part; single precision. Wall groups only: on the deck a wet cell is wetted over its full area, so there "
+       "it equals /surfaces/deck/pressure exactly (force / panel_area where force > 0, else 0) and is not "
+       "written (version 1 wrote it)",
+       true},
       {"/surfaces/{group}/panel_name", "str", "[n_panel]", "-", "none",
        "name of each panel (validation scenarios: tank side or block face)", true},
       {"/grid/x", "f64", "[nx]", "m", "deck", "cell-centre x of the grid columns"},
@@ -35,7 +39,7 @@ FileSchema deckflow_schema() {
       {"/fields/h", "f32", "[n_field, ny, nx]", "m", "deck", "water depth at /fields/time (compressed)"},
       {"/fields/hu", "f32", "[n_field, ny, nx]", "m^2/s", "deck", "x-discharge per metre, velocity relative to the deck"},
       {"/fields/hv", "f32", "[n_field, ny, nx]", "m^2/s", "deck", "y-discharge per metre, velocity relative to the deck"},
-      {"/fields/time", "f64", "[n_field]", "s", "none", "times of the stored fields (every --field-every-th output time)"},
+      {"/fields/time", "f64", "[n_field]", "s", "none", "times of the stored fields: every --field-every-th output time (ship runs: default about every 0.5 s, docs/deckflow.md; scenarios: every output time)"},
       {"/budget/volume", "f64", "[n_time]", "m^3", "none", "water volume on deck"},
       {"/budget/inflow", "f64", "[n_time]", "m^3", "none", "cumulative volume that entered through the boundary since t0"},
       {"/budget/outflow", "f64", "[n_time]", "m^3", "none", "cumulative volume that left through the boundary since t0"},
@@ -92,7 +96,14 @@ FileSchema deckflow_schema() {
              "rho g_n h. Wall panels are runs of grid faces along one wall with one axis-aligned normal.",
              "Validation scenarios (deckflow scenario) write the same file with the tank floor as `deck` and the "
              "tank walls and blocks as `bulkhead` panels named in panel_name.",
-             "An XDMF sidecar (same name, .xdmf) lets ParaView open /fields as an animation."};
+             "An XDMF sidecar (same name, .xdmf) lets ParaView open /fields as an animation.",
+             "The per-time panel series (/surfaces/{group}/force, pressure, wetted_area, pressure_wetted) are single "
+             "precision: each value is the solver's double result rounded once to f32 (relative error <= 2^-24 = "
+             "6e-8, far below the model's accuracy); they are chunked along time, shuffled and deflated. Geometry, "
+             "/time, /budget and /validity stay f64 (the mass budget closes to 1e-12).",
+             "Version history: 2 - panel series f32 (were f64), no deck pressure_wetted (= deck pressure), and ship runs store /fields about every 0.5 s "
+             "(were every motion time); readers such as loads accept versions 1 and 2 (gw::h5::Reader::"
+             "read_f32_or_f64)."};
   return s;
 }
 

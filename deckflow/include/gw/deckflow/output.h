@@ -12,10 +12,15 @@ namespace gw::deckflow {
 
 class Recorder {
  public:
-  Recorder(const Solver& s, int field_every) : s_(s), every_(field_every < 1 ? 1 : field_every) {}
+  // n_time: how many times record() will be called (0 if unknown). Every per-time buffer is
+  // reserved once from it: a vector grown by push_back briefly holds its old and new storage,
+  // which for a 30-minute ship run was gigabytes.
+  Recorder(const Solver& s, int field_every, size_t n_time = 0);
   // Call once per output time, after advance_to() (or at the start after reset_interval(true)).
   void record();
-  // Writes /time, /grid, /fields, /surfaces, /budget, /validity and the root attributes.
+  // Writes /time, /grid, /fields, /surfaces, /budget, /validity and the root attributes. The
+  // panel series go out as f32 (schema greenwater.deckflow v2), each value rounded once from
+  // the double maxima kept here; one f32 buffer is reused for all of them.
   void write(h5::Writer& w, const std::string& case_name, const std::vector<std::string>& wall_panel_names) const;
   const std::vector<double>& times() const { return t_; }
   const std::vector<double>& field_times() const { return ft_; }
@@ -24,6 +29,7 @@ class Recorder {
  private:
   const Solver& s_;
   int every_;
+  // per output time, row-major [n_time, n_panel] for the panel maxima (double: rounded once on write)
   std::vector<double> t_, ft_;
   std::vector<float> fh_, fhu_, fhv_;
   std::vector<double> deck_f_, wall_f_, wall_w_;
