@@ -330,7 +330,15 @@ DeckRunResult run_deck(const DeckModel& deck, const fs::path& motion_file, const
   s.set_time(mi.t.front());
   std::vector<double> z(size_t(dom.nx) * dom.ny, 0.0);
   s.set_state(z, z, z);
-  Recorder rec(s, opt.field_every);
+  int every = opt.field_every;
+  if (every <= 0) {
+    // Fields are for viewing and spot checks, not for loads: about one per field_interval_s.
+    const double dt = mi.n_time() > 1 ? (mi.t.back() - mi.t.front()) / double(mi.n_time() - 1) : 1.0;
+    every = std::max(1, int(std::lround(opt.field_interval_s / dt)));
+  }
+  spdlog::info("deckflow: storing h, hu, hv every {} motion time(s) ({:.3g} s)", every,
+               mi.n_time() > 1 ? every * (mi.t.back() - mi.t.front()) / double(mi.n_time() - 1) : 0.0);
+  Recorder rec(s, every, mi.n_time());
   s.reset_interval(true);
   rec.record();
   Progress prog("deckflow", mi.t.back());
@@ -353,6 +361,7 @@ DeckRunResult run_deck(const DeckModel& deck, const fs::path& motion_file, const
   res.substeps = s.total_substeps();
   res.inflow = s.inflow(), res.outflow = s.outflow();
   res.deck_cells = nfluid;
+  res.field_every = every;
   spdlog::info("deckflow: {} sub-steps, max volume {:.4g} m^3, inflow {:.4g} m^3, outflow {:.4g} m^3, mass error {:.2g}",
                res.substeps, res.max_volume, res.inflow, res.outflow, res.mass_error);
   if (opt.out.empty()) return res;

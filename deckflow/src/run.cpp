@@ -27,13 +27,16 @@ void add_options(CLI::App& app, CliOptions& o) {
       ->check(CLI::Range(1L, 100000000L));
   app.add_option("--threads", o.threads, "OpenMP threads (0: default); results do not depend on it")
       ->check(CLI::Range(0, 1024));
-  app.add_option("--field-every", o.field_every, "Store h, hu, hv every N-th output time")->check(CLI::Range(1, 1000000));
+  app.add_option("--field-every", o.field_every,
+                 "Store h, hu, hv every N-th motion time (default: about every 0.5 s of simulated time, "
+                 "N = round(0.5 s / mean motion step), at least 1)")
+      ->check(CLI::Range(1, 1000000));
   o.scenario_cmd = app.add_subcommand("scenario", "Run a validation scenario (data/validation/NAME.toml)");
   o.scenario_cmd->add_option("file", o.scenario, "Scenario file")->required();
   o.scenario_cmd->add_option("--out", o.out, "Output file (greenwater.deckflow schema)")->required();
   o.scenario_cmd->add_option("--probes-csv", o.probes_csv, "Probe time series as CSV (t, then one column per probe)");
   o.scenario_cmd->add_option("--threads", o.threads, "OpenMP threads (0: default)")->check(CLI::Range(0, 1024));
-  o.scenario_cmd->add_option("--field-every", o.field_every, "Store fields every N-th output time")
+  o.scenario_cmd->add_option("--field-every", o.field_every, "Store fields every N-th output time (default 1)")
       ->check(CLI::Range(1, 1000000));
 }
 
@@ -46,7 +49,7 @@ int run(const CliOptions& o, Provenance prov) {
     ro.out = o.out;
     ro.probes_csv = o.probes_csv;
     ro.threads = o.threads;
-    ro.field_every = o.field_every;
+    ro.field_every = o.field_every > 0 ? o.field_every : 1;
     run_scenario(sc, ro, &prov);
     return 0;
   }

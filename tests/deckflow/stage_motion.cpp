@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include <Eigen/Geometry>
+#include <fmt/format.h>
 
 #include "gw/deckflow/deck.h"
 #include "gw/errors.h"
@@ -153,10 +154,10 @@ TEST(StageMotion, HeaveAndPitchInHeadWave) {
   gw::h5::Dims d;
   auto t = f.read_f64("/time");
   EXPECT_EQ(t.size(), 161u);
-  auto deckF = f.read_f64("/surfaces/deck/force", &d, 2);
-  auto bhF = f.read_f64("/surfaces/bulkhead/force");
-  auto bwF = f.read_f64("/surfaces/bulwark_port/force");
-  auto bwS = f.read_f64("/surfaces/bulwark_stbd/force");
+  auto deckF = f.read_f32_or_f64("/surfaces/deck/force", &d, 2);
+  auto bhF = f.read_f32_or_f64("/surfaces/bulkhead/force");
+  auto bwF = f.read_f32_or_f64("/surfaces/bulwark_port/force");
+  auto bwS = f.read_f32_or_f64("/surfaces/bulwark_stbd/force");
   double mdeck = 0, mbh = 0, mport = 0, mstbd = 0;
   for (double v : deckF) mdeck = std::max(mdeck, v);
   for (double v : bhF) mbh = std::max(mbh, v);
@@ -172,6 +173,36 @@ TEST(StageMotion, HeaveAndPitchInHeadWave) {
   EXPECT_TRUE(f.has("/validity/depth_exceeded"));
   EXPECT_TRUE(f.has("/deck_edge/relative_elevation"));
   EXPECT_TRUE(f.has("/fields/h"));
+  // Default field interval for ship runs: round(0.5 s / 0.1 s) = every 5th motion time, and the
+  // XDMF sidecar lists exactly the stored times.
+  EXPECT_EQ(r.field_every, 5);
+  auto ft = f.read_f64("/fields/time");
+  ASSERT_EQ(ft.size(), 33u);  // motion times 0, 5, ..., 160
+  for (size_t i = 0; i < ft.size(); ++i) EXPECT_EQ(ft[i], t[5 * i]) << i;
+  const gw::h5::Dims md = f.dims("/grid/mask");
+  EXPECT_EQ(f.dims("/fields/h"), (gw::h5::Dims{33, md[0], md[1]}));
+  const std::string xdmf = dftest::read_text(dftest::tmp_dir() / "deckflow_head.xdmf");
+  size_t n_times = 0;
+  for (size_t pos = 0; (pos = xdmf.find("<Time Value=", pos)) != std::string::npos; ++pos) ++n_times;
+  EXPECT_EQ(n_times, ft.size());
+  EXPECT_NE(xdmf.find(fmt::format("<Time Value=\"{:.17g}\"/>", ft.back())), std::string::npos);
+  // Schema v2: panel series in single precision, each rounded once from the same double, so
+  // pressure and force / area agree to two roundings (2^-23); no deck pressure_wetted.
+  for (const char* ds : {"/surfaces/deck/force", "/surfaces/deck/pressure", "/surfaces/bulkhead/pressure_wetted"}) {
+    gw::h5::Handle h(H5Dopen2(f.file(), ds, H5P_DEFAULT), H5Dclose);
+    gw::h5::Handle ty(H5Dget_type(h.get()), H5Tclose);
+    EXPECT_EQ(H5Tget_size(ty.get()), 4u) << ds;
+  }
+  EXPECT_FALSE(f.has("/surfaces/deck/pressure_wetted"));
+  const auto deckP = f.read_f32_or_f64("/surfaces/deck/pressure");
+  const double A = f.read_f64("/surfaces/deck/panel_area")[0];
+  ASSERT_EQ(deckP.size(), deckF.size());
+  size_t wet = 0;
+  for (size_t k = 0; k < deckF.size(); ++k) {
+    wet += deckF[k] > 0;
+    EXPECT_NEAR(deckP[k], deckF[k] / A, 0x1p-23 * deckF[k] / A) << k;
+  }
+  EXPECT_GT(wet, 1000u);
   // Deck-edge point accelerations copied for loads: heave + pitch, a_z = z'' - x theta'' (small angles).
   auto acc = f.read_f64("/deck_edge/acceleration", &d, 3);
   auto pts = f.read_f64("/deck_edge/points");

@@ -71,7 +71,10 @@ Domain build_deck_domain(const DeckModel& deck, const MotionInput& motion, const
 struct DeckRunOptions {
   DeckGridOptions grid;
   Params params;  // h_valid_max <= 0 or inf: 1.4 cell sizes (docs/deckflow.md)
-  int field_every = 1;
+  // Store h, hu, hv every field_every-th motion time; 0: every round(field_interval_s / mean
+  // motion step) motion times (at least 1), about 0.5 s of simulated time.
+  int field_every = 0;
+  double field_interval_s = 0.5;
   std::filesystem::path out;
   std::string ship_name;
 };
@@ -81,6 +84,7 @@ struct DeckRunResult {
   long substeps = 0;
   double max_volume = 0, inflow = 0, outflow = 0;
   int deck_cells = 0;
+  int field_every = 1;  // the interval used, in motion times
   Timing timing;
   double run_cpu_s = 0;  // CPU seconds of the calling thread for the time loop
 };

@@ -9,10 +9,11 @@
 namespace gw::deckflow {
 
 struct CliOptions {
+  // field_every 0: ship runs about every 0.5 s of simulated time, scenarios every output time.
   CLI::App* scenario_cmd = nullptr;
   std::string scenario, out, probes_csv;  // deckflow scenario FILE --out X [--probes-csv F]
   std::string ship, motion;               // deckflow --ship SHIP.toml --motion motion.h5 --out deckflow.h5
-  int threads = 0, field_every = 1, target_cells = 3000, order = 2;
+  int threads = 0, field_every = 0, target_cells = 3000, order = 2;
   double cell_size = 0, cfl = 0.4, min_depth = 1e-4, max_depth = 0;
   long max_substeps = 200000;
 };
