@@ -39,7 +39,9 @@ FileSchema deckflow_schema() {
       {"/fields/h", "f32", "[n_field, ny, nx]", "m", "deck", "water depth at /fields/time (compressed)"},
       {"/fields/hu", "f32", "[n_field, ny, nx]", "m^2/s", "deck", "x-discharge per metre, velocity relative to the deck"},
       {"/fields/hv", "f32", "[n_field, ny, nx]", "m^2/s", "deck", "y-discharge per metre, velocity relative to the deck"},
-      {"/fields/time", "f64", "[n_field]", "s", "none", "times of the stored fields: every --field-every-th output time (ship runs: default about every 0.5 s, docs/deckflow.md; scenarios: every output time)"},
+      {"/fields/time", "f64", "[n_field]", "s", "none",
+       "times of the stored fields: every --field-every-th output time (ship runs: default about every 0.5 s, "
+       "docs/deckflow.md; scenarios: every output time)"},
       {"/budget/volume", "f64", "[n_time]", "m^3", "none", "water volume on deck"},
       {"/budget/inflow", "f64", "[n_time]", "m^3", "none", "cumulative volume that entered through the boundary since t0"},
       {"/budget/outflow", "f64", "[n_time]", "m^3", "none", "cumulative volume that left through the boundary since t0"},
@@ -101,9 +103,9 @@ FileSchema deckflow_schema() {
              "precision: each value is the solver's double result rounded once to f32 (relative error <= 2^-24 = "
              "6e-8, far below the model's accuracy); they are chunked along time, shuffled and deflated. Geometry, "
              "/time, /budget and /validity stay f64 (the mass budget closes to 1e-12).",
-             "Version history: 2 - panel series f32 (were f64), no deck pressure_wetted (= deck pressure), and ship runs store /fields about every 0.5 s "
-             "(were every motion time); readers such as loads accept versions 1 and 2 (gw::h5::Reader::"
-             "read_f32_or_f64)."};
+             "Version history: 2 - panel series f32 (were f64), no deck pressure_wetted (= deck pressure), and "
+             "ship runs store /fields about every 0.5 s (were every motion time); readers such as loads accept "
+             "versions 1 and 2 (gw::h5::Reader::read_f32_or_f64)."};
   return s;
 }
 
