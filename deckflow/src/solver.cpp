@@ -274,6 +274,7 @@ struct Solver::Impl {
   std::vector<int> crow_s, crow, xrow_s, xrow, yrow_s, yrow;
   std::vector<double> row_clip1, row_clip2, row_hmax, row_hsum;
   std::vector<int> row_i0, row_i1;
+  std::vector<int> fx0, fx1;  // first and last fluid column of each row (fx0 > fx1: none)
   std::vector<double> blk_sx, blk_sy, blk_mn;
   std::vector<double> elev, evx, evy;
   std::vector<int> panel_of;  // padded cell -> deck panel (-1: not fluid)
@@ -419,6 +420,19 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
   const int qa = 2, qb = nq - 3;    // the box columns
   const double idx = 1.0 / d.dx, idy = 1.0 / d.dy;
   const double* __restrict xc = m.xcol.data() + (off + 2);
+  // The cells of row j that are updated: its fluid columns inside the box (buffer columns lo..hi,
+  // empty when lo > hi). The slopes, faces and updates of a row run over these ranges and their
+  // unions with the neighbouring rows' only: outside them every cell is solid (h = 0, masked), so
+  // the result is the same as sweeping the whole box. Bow decks are triangular: this skips about
+  // a third of the box.
+  struct Span {
+    int lo, hi;
+  };
+  auto span = [&](int j) {
+    if (j < m.r0 || j > m.r1) return Span{1 << 29, -(1 << 29)};
+    return Span{std::max(m.c0, m.fx0[size_t(j)]) - off, std::min(m.c1, m.fx1[size_t(j)]) - off};
+  };
+  auto hull = [](Span a, Span b) { return Span{std::min(a.lo, b.lo), std::max(a.hi, b.hi)}; };
 
   // Each lambda copies the scalars it uses: a captured reference inside the loop stops the
   // vectoriser ("no vectype"), and then sqrt and the divisions run scalar.
@@ -492,7 +506,8 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
   };
 
   auto slope_y = [&](int j) {
-    const int q0 = qa, q1 = qb;
+    const Span sp = hull(hull(span(j - 1), span(j)), span(j + 1));
+    const int q0 = sp.lo, q1 = sp.hi;
     const int a = (j + 7) & 3, b = (j + 8) & 3, c = (j + 9) & 3, s = (j + 8) & 1;
     const double* __restrict wa = B.w[a];
     const double* __restrict wb = B.w[b];
@@ -524,7 +539,8 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
   // y-faces between rows jf and jf + 1.
   auto face_y = [&](int jf) {
     const double hm = hmin;
-    const int q0 = qa, q1 = qb;
+    const Span sp = hull(span(jf), span(jf + 1));
+    const int q0 = sp.lo, q1 = sp.hi;
     const int a = (jf + 8) & 3, b = (jf + 9) & 3, sa = (jf + 8) & 1, sb = (jf + 9) & 1;
     const double* __restrict e = B.eta[a];
     const double* __restrict h = B.h[a];
@@ -558,7 +574,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     }
     double* __restrict sa_ = B.smy;
 #pragma omp simd
-    for (int q = q0; q < q0 + r8(q1 - q0 + 1); ++q) sa_[q] = std::max(sa_[q], sm[q]);
+    for (int q = q0; q <= q1; ++q) sa_[q] = std::max(sa_[q], sm[q]);
     for (int e2 = m.yrow_s[size_t(jf + 1)]; e2 < m.yrow_s[size_t(jf + 2)]; ++e2) {
       const int n = m.yrow[size_t(e2)];
       const BoundaryFace& f = d.faces[size_t(n)];
@@ -570,7 +586,8 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
 
   auto faces_x = [&](int j) {
     const double hm = hmin;
-    const int n = nq;
+    const Span sp = span(j);
+    const int f0 = sp.lo - 1, f1 = sp.hi;  // faces f0 .. f1 (face q lies between columns q and q + 1)
     const int a = (j + 8) & 3;
     const double* __restrict e = B.eta[a];
     const double* __restrict h = B.h[a];
@@ -584,7 +601,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict sv = B.xv;
     if constexpr (MUSCL) {
 #pragma omp simd
-      for (int q = 1; q < 1 + r8(n - 2); ++q) {
+      for (int q = f0; q < f0 + r8(f1 - f0 + 2); ++q) {
         slopes<MC, true>(w[q - 1], w[q], w[q + 1], e[q - 1], e[q], e[q + 1], h[q - 1], h[q], h[q + 1], u[q - 1], u[q],
                          u[q + 1], v[q - 1], v[q], v[q + 1], g[q], se[q], sh[q], su[q], sv[q]);
       }
@@ -595,7 +612,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict ft = B.xft;
     double* __restrict sm = B.sm;
 #pragma omp simd
-    for (int q = 1; q < 1 + r8(n - 3); ++q) {
+    for (int q = f0; q < f0 + r8(f1 - f0 + 1); ++q) {
       const int r = q + 1;
       face_flux(e[q] + 0.5 * se[q], h[q] + 0.5 * sh[q], u[q] + 0.5 * su[q], v[q] + 0.5 * sv[q], h[q],
                 0.5 * (se[q] - sh[q]), e[r] - 0.5 * se[r], h[r] - 0.5 * sh[r], u[r] - 0.5 * su[r], v[r] - 0.5 * sv[r],
@@ -603,7 +620,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     }
     double* __restrict sa_ = B.smx;
 #pragma omp simd
-    for (int q = 1; q < 1 + r8(n - 3); ++q) sa_[q] = std::max(sa_[q], sm[q]);
+    for (int q = f0; q <= f1; ++q) sa_[q] = std::max(sa_[q], sm[q]);
     for (int e2 = m.xrow_s[size_t(j)]; e2 < m.xrow_s[size_t(j + 1)]; ++e2) {
       const int n = m.xrow[size_t(e2)];
       const BoundaryFace& f = d.faces[size_t(n)];
@@ -616,7 +633,8 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
   auto update = [&](int j) {
     const Forcing f = fc;
     const double hm = hmin, dtl = dt, ix = idx, iy = idy;
-    const int q0 = qa, q1 = qb, of = off;
+    const Span sp = span(j);
+    const int q0 = sp.lo, q1 = sp.hi, of = off;
     const int a = (j + 8) & 3, lo = (j + 7) & 1, hi = (j + 8) & 1;
     const double* __restrict X = xc;
     const size_t g = m.P(off, j);
@@ -846,6 +864,10 @@ Solver::Solver(Domain d, Params p, const Environment& env) : d_(std::move(d)), p
       }
     }
   if (nf == 0) throw InternalError("deckflow: no fluid cell in the grid");
+  m.fx0.assign(size_t(m.ny), 1 << 29), m.fx1.assign(size_t(m.ny), -(1 << 29));
+  for (int j = 0; j < m.ny; ++j)
+    for (int i = 0; i < m.nx; ++i)
+      if (d_.is_fluid(i, j)) m.fx0[size_t(j)] = std::min(m.fx0[size_t(j)], i), m.fx1[size_t(j)] = std::max(m.fx1[size_t(j)], i);
   m.rref = Eigen::Vector3d(sx / nf, sy / nf, sz / nf);
   const size_t nF = d_.faces.size();
   m.bq.assign(nF, 0), m.bm.assign(nF, 0), m.bt.assign(nF, 0);
