@@ -212,7 +212,7 @@ Scenario load_scenario(const fs::path& path) {
   Params& p = sc.params;
   if (auto nt = root.table_opt("numerics")) {
     p.order = int(nt->integer_or("order", 2, 1, 2));
-    p.cfl = nt->number_or("cfl", 0.4, 1e-3, 0.5, "1");
+    p.cfl = nt->number_or("cfl", 0.45, 1e-3, 0.5, "1");
     p.h_min = nt->number_or("min_depth_m", 1e-5, 0.0, 1.0, "m");
     p.max_substeps = nt->integer_or("max_substeps", 200000, 1, 100000000);
     p.gn_floor = nt->number_or("gn_floor_ms2", 0.05 * units::g, 1e-6, 100, "m/s^2");

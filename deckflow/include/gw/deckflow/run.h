@@ -14,7 +14,7 @@ struct CliOptions {
   std::string scenario, out, probes_csv;  // deckflow scenario FILE --out X [--probes-csv F]
   std::string ship, motion;               // deckflow --ship SHIP.toml --motion motion.h5 --out deckflow.h5
   int threads = 0, field_every = 0, target_cells = 3000, order = 2;
-  double cell_size = 0, cfl = 0.4, min_depth = 1e-4, max_depth = 0;
+  double cell_size = 0, cfl = 0.45, min_depth = 1e-4, max_depth = 0;
   long max_substeps = 200000;
 };
 

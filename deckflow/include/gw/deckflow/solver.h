@@ -74,7 +74,7 @@ enum class Limiter : uint8_t { minmod, mc };
 struct Params {
   int order = 2;             // 1: first order; 2: MUSCL where wet
   Limiter limiter = Limiter::mc;  // slope limiter of the MUSCL reconstruction
-  double cfl = 0.4;          // target Courant number of a stage (sum of x and y parts)
+  double cfl = 0.45;         // target Courant number of a stage (sum of x and y parts)
   double cfl_max = 0.5;      // positivity limit: a stage above it is redone with a smaller step
   double h_min = 1e-5;       // m: cells shallower carry no momentum and use first order
   double gn_floor = 0.05 * 9.81;  // m/s^2: g_n is clamped to at least this in the flux (g_n <= 0 flagged)
