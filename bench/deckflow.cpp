@@ -162,8 +162,12 @@ gw::DeckModel cg47_like_deck() {
 // The deck-flow computation of run_deck() alone (no recording of fields and panel series):
 // the same grid, parameters and motion, advance_to() through every motion time. Returns the
 // wall time of the time loop.
-double deck_solver_only(const gw::DeckModel& deck, const fs::path& motion, int threads, long& substeps, Timing& timing,
-                        double& cpu) {
+struct SolverRun {
+  double wall = 0, cpu = 0;
+  long substeps = 0;
+  Timing timing;
+};
+SolverRun deck_solver_only(const gw::DeckModel& deck, const fs::path& motion, int threads) {
   MotionInput mi = read_motion(motion);
   DeckGridOptions go;
   go.target_cells = 2500;
@@ -186,10 +190,12 @@ double deck_solver_only(const gw::DeckModel& deck, const fs::path& motion, int t
   }
   const double el = now() - t0;
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
-  cpu = double(c1.tv_sec - c0.tv_sec) + 1e-9 * double(c1.tv_nsec - c0.tv_nsec);
-  substeps = s.total_substeps();
-  timing = s.timing();
-  return el;
+  SolverRun r;
+  r.wall = el;
+  r.cpu = double(c1.tv_sec - c0.tv_sec) + 1e-9 * double(c1.tv_nsec - c0.tv_nsec);
+  r.substeps = s.total_substeps();
+  r.timing = s.timing();
+  return r;
 }
 
 }  // namespace
@@ -244,10 +250,10 @@ int main(int argc, char** argv) {
     std::printf("    time loop CPU %.2f s: sweeps %.3f, boundary faces %.3f, loads %.3f, step control %.3f\n", r.run_cpu_s,
                 r.timing.sweep, r.timing.boundary, r.timing.loads, r.timing.other);
   }
-  long subs = 0;
-  Timing ts;
-  double cpu = 0;
-  const double es = deck_solver_only(deck, motion, 1, subs, ts, cpu);
+  const SolverRun r1 = deck_solver_only(deck, motion, 1);
+  const double es = r1.wall, cpu = r1.cpu;
+  const long subs = r1.substeps;
+  const Timing& ts = r1.timing;
   std::printf("%.0f-s deck run, solver only (the same run without recording, 1 thread): %.2f s wall, %.2f s CPU (goal "
               "<= 5 s for 1800 s), %ld sub-steps: %.1f us per sub-step, active box %.0f cells on average\n",
               duration, es, cpu, subs, 1e6 * es / double(std::max(subs, 1L)), ts.box_cells / double(std::max(subs, 1L)));
@@ -256,15 +262,10 @@ int main(int argc, char** argv) {
               ts.sweep, ts.box_cells / ts.sweep / 1e6, ts.boundary, ts.loads, ts.other);
   std::printf("FIGURE %.0f-s CG47-like deck run (solver): %.2f s wall, %.2f s CPU (goal <= 5 s for 1800 s)\n", duration,
               es, cpu);
-  {
-    long subs2 = 0;
-    Timing ts2;
-    double cpu2 = 0;
-    const double es2 = deck_solver_only(deck, motion, 2, subs2, ts2, cpu2);
-    std::printf("FIGURE %.0f-s CG47-like deck run (solver, 2 threads): %.2f s wall (%.2f x the 1-thread wall time), %ld "
-                "sub-steps\n",
-                duration, es2, es2 / es, subs2);
-  }
+  const SolverRun r2 = deck_solver_only(deck, motion, 2);
+  std::printf("FIGURE %.0f-s CG47-like deck run (solver, 2 threads): %.2f s wall (%.2f x the 1-thread wall time), %ld "
+              "sub-steps\n",
+              duration, r2.wall, r2.wall / es, r2.substeps);
   if (what != "solver") std::printf("FIGURE %.0f-s CG47-like deck run with recording (run_deck, no file): %.2f s wall\n", duration, el);
   if (what == "solver") {
     fs::remove(motion);
