@@ -278,9 +278,21 @@ Domain build_deck_domain(const DeckModel& deck, const MotionInput& motion, const
       const bool bulwark = W.group.rfind("bulwark", 0) == 0 && !(in_grid && solid_wall[size_t(nj) * d.nx + ni] >= 0);
       f.kind = bulwark && !aft ? FaceKind::edge : FaceKind::wall;
       f.crest = W.height_m;
+      if (f.kind == FaceKind::edge) {
+        // Freeing ports of this side: the share of the face's extent along x they open (a
+        // transverse face near the stem is open when its x lies inside the port).
+        const int sd = fc.y() > 0 ? 1 : -1;
+        const double a0 = f.dir == 1 ? fc.x() - 0.5 * d.dx : fc.x(), a1 = f.dir == 1 ? fc.x() + 0.5 * d.dx : fc.x();
+        for (const auto& fp : deck.freeing_ports) {
+          if (fp.side != sd) continue;
+          const double open = f.dir == 1 ? std::max(0.0, std::min(a1, fp.x1) - std::max(a0, fp.x0)) / d.dx
+                                         : (a0 >= fp.x0 && a0 <= fp.x1 ? 1.0 : 0.0);
+          if (open > 0) f.port = std::min(1.0, f.port + open), f.port_non_return = fp.non_return;
+        }
+      }
       Panel P;
       P.group = group_of(W.group);
-      P.length = f.dir == 0 ? d.dy : d.dx;
+      P.length = (f.dir == 0 ? d.dy : d.dx) * (1.0 - f.port);  // the solid part of the face
       P.height = W.height_m;
       P.centre = Eigen::Vector3d(fc.x(), fc.y(), d.zb[size_t(f.j) * d.nx + f.i] + 0.5 * W.height_m);
       P.normal = Eigen::Vector3d(n_in.x(), n_in.y(), 0);

@@ -341,7 +341,7 @@ void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, 
       // A dry cell on a wall, open or dry-ghost edge face exchanges nothing (all terms vanish).
       const bool sea_in = f.kind == FaceKind::inflow ||
                           (f.kind == FaceKind::edge && f.edge_a >= 0 &&
-                           f.edge_w * m.elev[f.edge_a] + (1.0 - f.edge_w) * m.elev[f.edge_b] - f.crest > 0.0);
+                           f.edge_w * m.elev[f.edge_a] + (1.0 - f.edge_w) * m.elev[f.edge_b] - f.inflow_crest() > 0.0);
       if (h <= 0.0 && !sea_in) {
         m.bq[size_t(n)] = m.bm[size_t(n)] = m.bt[size_t(n)] = 0.0;
         continue;
@@ -391,6 +391,22 @@ void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, 
             const double hs = wall_depth(h, un, g);
             const double mm = std::min(hs, b);
             mo += g * (hs * mm - 0.5 * mm * mm);
+          }
+          if (f.port > 0) {
+            // A freeing port over the share `port` of the face: an edge with no crest there
+            // (free fall out, or the dam-break analogy in); a non-return flap is a wall to
+            // water coming in.
+            const double ex0 = sea ? ex + b : -1.0;
+            RiemannState r0 = exact_riemann(h, un, std::max(0.0, ex0), 0.0, g);
+            double q0 = r0.h * r0.u, m0 = q0 * r0.u + 0.5 * g * r0.h * r0.h, t0 = q0 * (r0.from_left ? ut : vt);
+            if (q0 < 0 && f.port_non_return) {
+              const double hs = wall_depth(h, un, g);
+              q0 = 0, t0 = 0, m0 = 0.5 * g * hs * hs;
+            } else {
+              hext = std::max(hext, std::max(0.0, ex0));
+            }
+            const double ph = f.port;
+            qo = ph * q0 + (1.0 - ph) * qo, mo = ph * m0 + (1.0 - ph) * mo, to = ph * t0 + (1.0 - ph) * to;
           }
           break;
         }
@@ -995,8 +1011,8 @@ void Solver::advance_to(double T) {
     env_.edge(T, eb.data(), dum.data(), dum.data());
     for (const auto& f : d_.faces)
       if (f.kind == FaceKind::edge && f.edge_a >= 0) {
-        const double a = f.edge_w * ea[f.edge_a] + (1 - f.edge_w) * ea[f.edge_b] - f.crest;
-        const double b = f.edge_w * eb[f.edge_a] + (1 - f.edge_w) * eb[f.edge_b] - f.crest;
+        const double a = f.edge_w * ea[f.edge_a] + (1 - f.edge_w) * ea[f.edge_b] - f.inflow_crest();
+        const double b = f.edge_w * eb[f.edge_a] + (1 - f.edge_w) * eb[f.edge_b] - f.inflow_crest();
         if (a > 0 || b > 0) add_in(f);
       }
   }
@@ -1125,8 +1141,9 @@ inline void wall_face_load(const Impl& m, const Domain& d, const Params& p, cons
   const double hs = wall_depth(h, un, g);
   const double mm = std::min(hs, f.crest);
   const double len = m.blen[n];
-  force = d.rho * std::max(gnr, 0.0) * (hs * mm - 0.5 * mm * mm) * len;
-  wetted = mm * len;
+  const double solid = 1.0 - f.port;  // a freeing port carries no load
+  force = d.rho * std::max(gnr, 0.0) * (hs * mm - 0.5 * mm * mm) * len * solid;
+  wetted = mm * len * solid;
 }
 }  // namespace
 

@@ -53,6 +53,14 @@ struct DeckModel {
   double camber_m = 0;               // round-up of the beam at the centreline
   double x_aft_m = 0;                // aft end of the deck-flow domain (bulkhead line or open)
   std::vector<DeckWall> walls;       // bulwarks, bulkhead(s), house sides
+  // Openings in the bulwarks (freeing ports): on one side (+1 port, -1 starboard), between
+  // body x0 and x1; non_return: a flap lets water out only.
+  struct FreeingPort {
+    int side = 1;
+    double x0 = 0, x1 = 0;
+    bool non_return = true;
+  };
+  std::vector<FreeingPort> freeing_ports;
   // Deck-plan footprints of structure standing on the deck inside the domain (the deckhouse
   // between its front and sides): closed polygons, no water there.
   std::vector<std::vector<Eigen::Vector2d>> solids;

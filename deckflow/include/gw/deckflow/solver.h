@@ -39,6 +39,12 @@ struct BoundaryFace {
   int edge_a = -1, edge_b = -1;  // deck-edge points interpolated for this face (edge kind)
   double edge_w = 1.0;           // weight of edge_a
   double in_h = 0, in_un = 0, in_ut = 0;  // inflow kind: depth, outward-normal and tangential velocity
+  // Edge kind with a bulwark: the fraction of the face that is a freeing port (an opening down
+  // to the deck), and whether its flap lets water out only.
+  double port = 0;
+  bool port_non_return = true;
+  // The height above the bed the sea must exceed to come in through this face.
+  double inflow_crest() const { return port > 0 && !port_non_return ? 0.0 : crest; }
 };
 
 // A load panel on a wall (a run of boundary faces with one normal) or on the deck (one cell).
