@@ -214,15 +214,15 @@ Ship load_ship(const std::filesystem::path& path) {
     // Freeing ports: openings in a bulwark, given by their aft end and length.
     {
       const auto ports = d.tables("freeing_port");
+      double lo = 1e300, hi = -1e300;  // x extent of the bulwarks
+      for (const DeckWall& W : dm.walls)
+        if (W.group == "bulwark_port") lo = std::min({lo, W.a.x(), W.b.x()}), hi = std::max({hi, W.a.x(), W.b.x()});
       for (size_t q = 0; q < ports.size(); ++q) {
         const auto& w = ports[q];
         const double x0 = fp - w.number("from_aft_of_fp_m", 0.0, t1.LWL, "m");
         const double len = w.number("length_m", 0.01, 0.5 * t1.LWL, "m");
         const std::string side = w.choice("side", {"both", "port", "starboard"}, std::string("both"));
         const bool nr = w.boolean_or("non_return", true);
-        double lo = 1e300, hi = -1e300;  // x extent of the bulwarks
-        for (const DeckWall& W : dm.walls)
-          if (W.group == "bulwark_port") lo = std::min({lo, W.a.x(), W.b.x()}), hi = std::max({hi, W.a.x(), W.b.x()});
         if (lo > hi)
           throw BadInput(file, fmt::format("deck.freeing_port[{}]", q), "a [[deck.bulwark]] to open (the deck has none)");
         if (x0 < lo - 1e-9 || x0 + len > hi + 1e-9)

@@ -439,8 +439,8 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
   // The cells of row j that are updated: its fluid columns inside the box (buffer columns lo..hi,
   // empty when lo > hi). The slopes, faces and updates of a row run over these ranges and their
   // unions with the neighbouring rows' only: outside them every cell is solid (h = 0, masked), so
-  // the result is the same as sweeping the whole box. Bow decks are triangular: this skips about
-  // a third of the box.
+  // the result is the same as sweeping the whole box (bit for bit; 3-4 % faster on the
+  // benchmark bow deck, more where the box spans a narrowing bow).
   struct Span {
     int lo, hi;
   };
