@@ -389,6 +389,16 @@ DeckRunResult run_deck(const DeckModel& deck, const fs::path& motion_file, const
   res.field_every = every;
   spdlog::info("deckflow: {} sub-steps, max volume {:.4g} m^3, inflow {:.4g} m^3, outflow {:.4g} m^3, mass error {:.2g}",
                res.substeps, res.max_volume, res.inflow, res.outflow, res.mass_error);
+  {
+    // Where the time went (thread CPU seconds), to find what to speed up: a sub-step is two
+    // stages over the active box.
+    const Timing& tm = res.timing;
+    const double box = res.substeps > 0 ? tm.box_cells / double(res.substeps) : 0.0;
+    spdlog::info("deckflow: CPU {:.1f} s: sweep {:.1f}, boundary faces {:.1f}, loads {:.1f}, other {:.1f}; mean active box "
+                 "{:.0f} cells ({:.0f} % of the {} x {} grid), {:.3g} M cell stage-updates/s in the sweep",
+                 res.run_cpu_s, tm.sweep, tm.boundary, tm.loads, tm.other, box, 100.0 * box / double(dom.nx * dom.ny), dom.nx,
+                 dom.ny, tm.sweep > 0 ? 2.0 * tm.box_cells / tm.sweep * 1e-6 : 0.0);
+  }
   if (opt.out.empty()) return res;
 
   h5::Writer w(opt.out, "greenwater.deckflow", prov);
