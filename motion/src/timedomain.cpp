@@ -606,8 +606,12 @@ Eigen::VectorXd Model::derivative(double t, int ci, const Eigen::VectorXd& y, bo
     Q[5] += o_.lift.nv * vrel + o_.lift.nr * r;
   }
   double rud_rate = 0;
+  bool windup = false;
   if (ap_.enabled) {
-    const double dc = std::clamp(ap_.kp * d[5] + ap_.kd * r + ap_.ki * y[kInt], -ap_.max_rad, ap_.max_rad);
+    const double raw = ap_.kp * d[5] + ap_.kd * r + ap_.ki * y[kInt];
+    const double dc = std::clamp(raw, -ap_.max_rad, ap_.max_rad);
+    // Anti-windup: no integration while the command is saturated in the error's direction.
+    windup = std::abs(raw) > ap_.max_rad && raw * d[5] > 0;
     const double delta = y[kRud];
     rud_rate = std::clamp(dc - delta, -ap_.rate_rad_s, ap_.rate_rad_s);  // servo, 1 s time constant
     const double vr = vrel + ap_.x_m * r;
@@ -629,7 +633,7 @@ Eigen::VectorXd Model::derivative(double t, int ci, const Eigen::VectorXd& y, bo
   }
   f.segment<6>(kX) = d;
   f[kRud] = rud_rate;
-  f[kInt] = ap_.enabled ? d[5] : 0.0;
+  f[kInt] = ap_.enabled && !windup ? d[5] : 0.0;
   return f;
 }
 
@@ -775,7 +779,9 @@ TdResult Model::run() {
     y += dt_ / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
     const Vec6 q = y.segment<6>(kQ);
     bool bad = !y.allFinite();
-    for (int k = 0; k < 3; ++k) bad = bad || std::abs(q[k]) > L;
+    // Surge and sway drift legitimately (no restoring in the horizontal plane): only a drift of
+    // ten ship lengths counts as unstable; heave beyond one length does.
+    bad = bad || std::abs(q[0]) > 10 * L || std::abs(q[1]) > 10 * L || std::abs(q[2]) > L;
     bad = bad || std::abs(q[3]) > 1.4 || std::abs(q[4]) > 0.8 || std::abs(q[5]) > M_PI;
     if (bad)
       throw NumericalFailure(fmt::format(

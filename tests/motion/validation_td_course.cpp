@@ -1,7 +1,10 @@
 // Course keeping in `motion run`: an oblique-sea run at speed holds its mean heading within 2 deg
 // (issue 10), with the rudder inside its limits; and without the course keeper (and hull lift)
 // the seakeeping-frame yaw is not held (the check can fail). Sea: SS7 (Hs 7.5 m, Tp 15 s),
-// 150 deg, 18 kn, 60 components, 600 s.
+// 150 deg, 18 kn, 60 components, 600 s. And the container ship at 10 kn in SS8 (Hs 11.5 m,
+// Tp 17 s), 150 deg: the gains placed from its own yaw inertia and rudder hold its heading too
+// (with the CG47's fixed gains it sat at 0.1 of critical damping, and its yaw oscillation grew to
+// 50 deg in the study's 30-min run).
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -12,16 +15,17 @@
 using namespace gw::motion;
 
 namespace {
-TdResult run(bool autopilot) {
-  const auto hf = td_fixture::tmp("cg47.h5");
-  const HydroDb h = td_fixture::ship_hydro("cg47", {150}, hf);
+TdResult run(bool autopilot, const std::string& name = "cg47", double hs = 7.5, double tp = 15, double kn = 18,
+             double duration = 600) {
+  const auto hf = td_fixture::tmp(name + ".h5");
+  const HydroDb h = td_fixture::ship_hydro(name, {150}, hf);
   std::filesystem::remove(hf);
-  gw::Ship ship = gw::load_ship(td_fixture::ship_file("cg47"));
+  gw::Ship ship = gw::load_ship(td_fixture::ship_file(name));
   gw::sea::SeaParams sp;
-  sp.spectrum.hs_m = 7.5;
-  sp.spectrum.tp_s = 15;
+  sp.spectrum.hs_m = hs;
+  sp.spectrum.tp_s = tp;
   sp.heading_rad = 150 * M_PI / 180;
-  sp.speed_ms = 18 * 0.514444;
+  sp.speed_ms = kn * 0.514444;
   sp.n_components = 60;
   sp.seed = 11;
   gw::sea::Sea sea(sp);
@@ -35,7 +39,7 @@ TdResult run(bool autopilot) {
   so.hull_lift = autopilot;
   configure_ship(ship, h, sp.speed_ms, so, in, o);
   in.edge.clear();
-  o.duration_s = 600;
+  o.duration_s = duration;
   return simulate(in, o);
 }
 }  // namespace
@@ -65,4 +69,20 @@ TEST(TimeDomainCourse, WithoutCourseKeeperTheHeadingIsNotHeld) {
   } catch (const gw::NumericalFailure&) {
     SUCCEED() << "yaw diverged (the potential-flow Munk moment with no rudder)";
   }
+}
+
+TEST(TimeDomainCourse, ContainerShipAt10knHoldsItsHeading) {
+  TdResult r = run(true, "container", 11.5, 17, 10, 900);
+  const auto& m = r.record;
+  double mean = 0, worst = 0;
+  size_t n = 0;
+  for (size_t i = 0; i < m.n_time(); ++i) {
+    if (m.time[i] < 100) continue;
+    const double psi = m.euler[3 * i + 2];
+    mean += psi, ++n;
+    worst = std::max(worst, std::abs(psi));
+  }
+  mean /= static_cast<double>(n);
+  EXPECT_LT(std::abs(mean) * 180 / M_PI, 2.0);
+  EXPECT_LT(worst * 180 / M_PI, 8.0);  // fixed gains: 15 deg by 500 s, 50 deg by 840 s
 }
