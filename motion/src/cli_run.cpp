@@ -50,10 +50,11 @@ double roll_damping_from_ratio(const HydroDb& h, double zeta) {
 
 // PID gains of the course keeper by pole placement on the yaw equation alone,
 //   (I66 + A66(0)) psi'' = -(D_hull + D_rudder) psi' - N_delta delta,  delta = kp psi + kd psi' + ki int psi,
-// closed-loop natural period 2.5 L/U, damping ratio 0.8, integral zero at omega_n / 10. Fixed
-// gains (tuned once on the CG47 at 18 kn, which this rule reproduces: kp 3.0, kd ~ 27 s) left a
-// 335 m ship at 10 kn at 0.1 of critical damping: a slow yaw oscillation that grew with the rudder
-// saturating, until the heading was 50 deg off. The yaw inertia is taken at the lowest frequency
+// closed-loop natural period 2.5 L/U, damping ratio 0.8, integral zero at omega_n / 10 (kp does
+// not depend on speed; CG47 at 18 kn: kp 6.0, kd 16 s, ki 0.087/s). The fixed gains used before
+// (kp 3, kd 25 s, ki 0.03/s, set on the CG47) left a 335 m ship at 10 kn at 0.1 of critical
+// damping: a slow yaw oscillation that grew with the rudder saturating, until the heading was
+// 50 deg off. The yaw inertia is taken at the lowest frequency
 // of hydro.h5 (the loop is far slower than the waves); the sway coupling (Munk moment) is left out
 // of the design, which the 0.8 damping ratio allows for.
 static void tune_autopilot(const HydroDb& hydro, double U, double L, double rho, double hull_nr, Autopilot& ap) {
