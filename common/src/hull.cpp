@@ -335,11 +335,27 @@ Mesh hull_wetted_mesh(const HullForm& h, const HullMeshOptions& o, bool half) {
   return w;
 }
 
+// A mesh exported in another length unit (mm, cm, inches, feet) reads as a ship of absurd
+// size; its length against Table 1's waterline length says so before any result does.
+static void check_mesh_scale(const Mesh& m, const Ship& s) {
+  double lo = m.vertices.front().x(), hi = lo;
+  for (const auto& v : m.vertices) lo = std::min(lo, v.x()), hi = std::max(hi, v.x());
+  const double len = hi - lo, lwl = s.table1.LWL, r = len / lwl;
+  if (r >= 0.5 && r <= 2.0) return;
+  std::string unit;
+  for (auto [name, f] : {std::pair<const char*, double>{"millimetres", 1000.0}, {"centimetres", 100.0},
+                         {"inches", 1.0 / 0.0254}, {"feet", 1.0 / 0.3048}})
+    if (std::abs(r / f - 1) < 0.3) unit = fmt::format(" (a mesh in {}?)", name);
+  throw BadFile(m.source, fmt::format("the mesh is {:.6g} m long, {:.4g} x table1.lwl_m = {:.6g} m of {}{}; expected "
+                                      "a hull mesh in metres (GDF: ULEN scales it)",
+                                      len, r, lwl, s.source.string(), unit));
+}
+
 Mesh ship_hull_mesh(const Ship& s, const HullMeshOptions& o, bool half) {
   if (s.mesh_file) {
     Mesh m = read_mesh(*s.mesh_file);
-    MeshReport r = inspect_mesh(m);
-    check_mesh(m, r.open_edges_waterline > 0 ? MeshKind::wetted : MeshKind::closed);
+    check_hull_mesh(m);
+    check_mesh_scale(m, s);
     if (!half && m.half_y) m = mirror_y(m);
     return m;
   }

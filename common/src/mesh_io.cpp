@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -206,15 +207,27 @@ Mesh read_gdf(const std::filesystem::path& path) {
   m.source = file;
   m.half_y = isy == 1;
   m.vertices.reserve(4 * npan);
+  // Coordinates as tokens through strtod, which (unlike operator>>) reads nan and inf: a
+  // non-finite coordinate is named as such, not as a truncated file.
+  auto coordinate = [&](long p, int k, double& v) {
+    std::string tok;
+    if (!(in >> tok))
+      throw BadFile(file, fmt::format("truncated GDF: panel {} of {} (NPAN) has only {} of 4 vertices", p + 1, npan, k));
+    char* end = nullptr;
+    v = std::strtod(tok.c_str(), &end);
+    if (end == tok.c_str() || *end != '\0')
+      throw BadFile(file, fmt::format("panel {} of {} (NPAN), vertex {}: '{}' is not a number; expected x y z", p + 1,
+                                      npan, k + 1, tok));
+    if (!std::isfinite(v))
+      throw BadFile(file, fmt::format("panel {}, vertex {}: non-finite coordinate '{}'; expected finite numbers", p + 1,
+                                      k + 1, tok));
+  };
   for (long p = 0; p < npan; ++p) {
     for (int k = 0; k < 4; ++k) {
       double x, y, z;
-      if (!(in >> x >> y >> z)) {
-        throw BadFile(file, fmt::format("truncated or non-numeric GDF: panel {} of {} (NPAN) has only {} of 4 vertices",
-                                        p + 1, npan, k));
-      }
-      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-        throw BadFile(file, fmt::format("panel {}: non-finite coordinate", p + 1));
+      coordinate(p, k, x);
+      coordinate(p, k, y);
+      coordinate(p, k, z);
       m.vertices.emplace_back(x * ulen, y * ulen, z * ulen);
     }
     int b = static_cast<int>(4 * p);
@@ -413,6 +426,21 @@ MeshReport inspect_mesh(const Mesh& m) {
     int c[4];
     int n = distinct_cycle(m.faces[f], c);
     bool bad = n < 3;
+    if (n == 4) {
+      // A simple quadrilateral splits along at least one diagonal into two triangles facing the
+      // same way; a twisted one (a bow tie, its edges crossing) along neither.
+      const auto& v0 = m.vertices[c[0]];
+      const auto& v1 = m.vertices[c[1]];
+      const auto& v2 = m.vertices[c[2]];
+      const auto& v3 = m.vertices[c[3]];
+      const bool split02 = (v1 - v0).cross(v2 - v0).dot((v2 - v0).cross(v3 - v0)) < 0;
+      const bool split13 = (v2 - v1).cross(v3 - v1).dot((v3 - v1).cross(v0 - v1)) < 0;
+      if (split02 && split13) {
+        ++r.self_intersecting;
+        if (r.first_self_intersecting_face < 0) r.first_self_intersecting_face = f;
+        continue;
+      }
+    }
     if (!bad) {
       // Area of the polygon (fan from corner 0), and each triangle of a quad must be non-degenerate.
       Eigen::Vector3d a = Eigen::Vector3d::Zero();
@@ -466,6 +494,10 @@ void check_mesh(const Mesh& m, MeshKind kind) {
     if (!m.vertices[i].allFinite())
       throw BadFile(file, fmt::format("vertex {} has a non-finite coordinate; expected finite numbers", i + 1));
   MeshReport r = inspect_mesh(m);
+  if (r.self_intersecting > 0)
+    throw BadFile(file, fmt::format("{} self-intersecting panel(s) (twisted quadrilaterals whose edges cross), first is "
+                                    "panel {}; expected corners in order around each panel",
+                                    r.self_intersecting, r.first_self_intersecting_face + 1));
   if (r.degenerate > 0) {
     throw BadFile(file, fmt::format("{} degenerate panel(s) (zero area or fewer than 3 distinct corners), first is "
                                     "panel {}; expected panels of positive area",
@@ -499,6 +531,10 @@ void check_mesh(const Mesh& m, MeshKind kind) {
     throw BadFile(file, fmt::format("normals point into the body (enclosed volume {:.6g} m^3 < 0); expected "
                                     "normals pointing out of the body into the water",
                                     r.signed_volume));
+}
+
+void check_hull_mesh(const Mesh& m) {
+  check_mesh(m, inspect_mesh(m).open_edges_waterline > 0 ? MeshKind::wetted : MeshKind::closed);
 }
 
 }  // namespace gw

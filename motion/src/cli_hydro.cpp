@@ -127,6 +127,7 @@ void add_hydro(gw::StageApp& s, std::function<int()>& action) {
         run.mesh = builtin_body(a->body);
       } else if (!a->mesh.empty()) {
         run.mesh = gw::read_mesh(a->mesh);
+        gw::check_hull_mesh(run.mesh);
         prov.add_input(a->mesh);
       }
       if (!(a->rho > 0)) throw gw::BadInput("command line", "rho", "a density > 0 kg/m^3");

@@ -78,6 +78,7 @@ void add_import_hydro(gw::StageApp& s, std::function<int()>& action) {
         throw gw::BadInput("command line", "wamit/capytaine", "exactly one database (--wamit PREFIX or --capytaine FILE)");
       if (!a->mesh.empty()) {
         run.mesh = gw::read_mesh(a->mesh);
+        gw::check_hull_mesh(*run.mesh);
         run.mesh_name = a->mesh;
         prov.add_input(a->mesh);
       }

@@ -39,6 +39,7 @@ Eigen::Vector3d face_normal_area(const Mesh& m, int f);  // area-weighted normal
 struct MeshReport {
   int faces = 0;
   int degenerate = 0;            // faces with area below the tolerance or < 3 distinct corners
+  int self_intersecting = 0;     // twisted quadrilaterals (bow ties): edges cross
   int open_edges = 0;            // edges used by one face only (not on an allowed boundary)
   int open_edges_waterline = 0;  // open edges lying on z = 0 (allowed for a wetted surface)
   int open_edges_symmetry = 0;   // open edges on y = 0 of a half mesh (always allowed)
@@ -47,6 +48,7 @@ struct MeshReport {
   double signed_volume = 0;      // sum z n_z dA: > 0 for outward normals (lid at z = 0 adds 0)
   int first_open_edge_vertex = -1;
   int first_degenerate_face = -1;
+  int first_self_intersecting_face = -1;
 };
 MeshReport inspect_mesh(const Mesh& m);
 
@@ -54,8 +56,10 @@ enum class MeshKind {
   closed,   // a closed hull: no open edges (except y = 0 of a half mesh)
   wetted,   // a wetted surface: may be open along the waterline z = 0, must lie in z <= 0
 };
-// Throws BadFile(m.source, ...) for degenerate panels, open edges (where not allowed),
+// Throws BadFile(m.source, ...) for self-intersecting or degenerate panels, open edges (where not allowed),
 // non-manifold or inconsistently oriented edges, inward normals (negative volume).
 void check_mesh(const Mesh& m, MeshKind kind);
+// check_mesh for a hull mesh from a file: a wetted surface if it is open along z = 0, else closed.
+void check_hull_mesh(const Mesh& m);
 
 }  // namespace gw
