@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "gw/errors.h"
+#include "gw/finite.h"
 #include "gw/h5.h"
 #include "gw/units.h"
 
@@ -56,12 +57,24 @@ RaoResult run_rao(const RaoOptions& o, const gw::Provenance& prov) {
   in.expect_dims("/excitation_im", {nhh, nw, 6});
   auto Av = in.read_f64("/added_mass"), Bv = in.read_f64("/radiation_damping");
   auto Xr = in.read_f64("/excitation_re"), Xi = in.read_f64("/excitation_im");
+  in.expect_dims("/hydrostatics/stiffness", {6, 6});
+  in.expect_dims("/mass/mass_matrix", {6, 6});
+  in.expect_dims("/reference_point", {3});
+  in.expect_dims("/mass/cog", {3});
   Mat6 C = in.read_matrix("/hydrostatics/stiffness"), M = in.read_matrix("/mass/mass_matrix");
   auto refv = in.read_f64("/reference_point"), cogv = in.read_f64("/mass/cog");
+  const std::string rebuild = "make -f Makefile.pipeline hydro";
+  for (const auto& [name, v] : {std::pair<const char*, const std::vector<double>*>{"/omega", &omega}, {"/heading", &hh},
+                                {"/added_mass", &Av}, {"/radiation_damping", &Bv}, {"/excitation_re", &Xr},
+                                {"/excitation_im", &Xi}, {"/reference_point", &refv}, {"/mass/cog", &cogv}})
+    gw::require_finite(hf, name, *v, rebuild);
+  gw::require_finite(hf, "/hydrostatics/stiffness", C.data(), 36, rebuild);
+  gw::require_finite(hf, "/mass/mass_matrix", M.data(), 36, rebuild);
   Eigen::Vector3d ref(refv[0], refv[1], refv[2]), cog(cogv[0], cogv[1], cogv[2]);
   const double g = in.attr_f64("/", "g");
-  for (size_t k = 1; k < nw; ++k)
-    if (!(omega[k] > omega[k - 1])) throw gw::BadFile(hf, "/omega is not increasing", in.path().string());
+  for (size_t k = 0; k < nw; ++k)
+    if (!(omega[k] > 0) || (k > 0 && !(omega[k] > omega[k - 1])))
+      throw gw::BadFile(hf, "/omega: expected positive, strictly increasing frequencies", rebuild);
   // Wave field at the deck-edge (or other field) points, when hydro.h5 has it.
   const bool field = o.edge_disturbance && in.has("/field/eta_diffraction_re");
   size_t np = 0;
@@ -69,9 +82,9 @@ RaoResult run_rao(const RaoOptions& o, const gw::Provenance& prov) {
   if (field) {
     fpts = in.read_f64("/field/points", &d, 2);
     np = d[0];
-    if (d[1] != 3) throw gw::BadFile(hf, "/field/points must be [n_point, 3]", in.path().string());
+    if (d[1] != 3) throw gw::BadFile(hf, "/field/points must be [n_point, 3]", rebuild);
     epts = in.has("/field/deck_edge_points") ? in.read_f64("/field/deck_edge_points") : fpts;
-    if (epts.size() != fpts.size()) throw gw::BadFile(hf, "/field/deck_edge_points must match /field/points");
+    if (epts.size() != fpts.size()) throw gw::BadFile(hf, "/field/deck_edge_points must match /field/points", rebuild);
     in.expect_dims("/field/eta_diffraction_re", {nhh, nw, np});
     in.expect_dims("/field/eta_diffraction_im", {nhh, nw, np});
     in.expect_dims("/field/eta_radiation_re", {nw, np, 6});

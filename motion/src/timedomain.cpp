@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "gw/errors.h"
+#include "gw/finite.h"
 #include "gw/h5.h"
 #include "gw/motion/hull_pressure.h"
 #include "gw/units.h"
@@ -40,6 +41,8 @@ HydroDb load_hydro_db(const std::filesystem::path& path) {
   in.expect_dims("/added_mass", {nw, 6, 6});
   in.expect_dims("/radiation_damping", {nw, 6, 6});
   in.expect_dims("/added_mass_inf", {6, 6});
+  in.expect_dims("/hydrostatics/stiffness", {6, 6});
+  in.expect_dims("/mass/mass_matrix", {6, 6});
   in.expect_dims("/excitation_re", {nh, nw, 6});
   in.expect_dims("/excitation_im", {nh, nw, 6});
   auto Av = in.read_f64("/added_mass"), Bv = in.read_f64("/radiation_damping");
@@ -82,8 +85,20 @@ HydroDb load_hydro_db(const std::filesystem::path& path) {
   h.volume = in.read_scalar("/hydrostatics/volume");
   h.rho = in.attr_f64("/", "rho");
   h.g = in.attr_f64("/", "g");
-  for (const Mat6* m : {&h.A_inf, &h.C, &h.M})
-    if (!m->allFinite()) throw BadFile(path.string(), "non-finite added mass, stiffness or mass matrix", rebuild);
+  require_finite(path.string(), "/added_mass", Av, rebuild);
+  require_finite(path.string(), "/radiation_damping", Bv, rebuild);
+  require_finite(path.string(), "/excitation_re", Xr, rebuild);
+  require_finite(path.string(), "/excitation_im", Xi, rebuild);
+  require_finite(path.string(), "/froude_krylov_re", Fr, rebuild);
+  require_finite(path.string(), "/froude_krylov_im", Fi, rebuild);
+  for (const auto& [name, m] : {std::pair<const char*, const Mat6*>{"/added_mass_inf", &h.A_inf},
+                                {"/hydrostatics/stiffness", &h.C}, {"/mass/mass_matrix", &h.M}})
+    require_finite(path.string(), name, m->data(), 36, rebuild);
+  for (const auto& [name, v] : {std::pair<const char*, const Eigen::Vector3d*>{"/reference_point", &h.ref},
+                                {"/mass/cog", &h.cog}})
+    require_finite(path.string(), name, v->data(), 3, rebuild);
+  require_finite(path.string(), "/mass/mass", &h.mass, 1, rebuild);
+  require_finite(path.string(), "/hydrostatics/volume", &h.volume, 1, rebuild);
   if (in.has("/field/eta_diffraction_re") && in.has("/field/eta_radiation_re")) {
     auto pts = in.read_f64("/field/points", &d, 2);
     if (d[1] != 3) throw BadFile(path.string(), "/field/points must be [n_point, 3]", rebuild);
