@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "gw/errors.h"
+#include "gw/finite.h"
 #include "gw/h5.h"
 
 namespace gw {
@@ -94,14 +95,15 @@ void write_motion(const std::filesystem::path& path, const MotionRecord& m, cons
 
 MotionRecord read_motion(const std::filesystem::path& path) {
   h5::Reader r(path, "greenwater.motion");
+  const std::string rebuild = "make -f Makefile.pipeline motion";
   MotionRecord m;
   h5::Dims d;
   m.time = r.read_f64("/time", &d, 1);
   const hsize_t nt = d[0];
-  if (nt < 2) throw BadFile(path.string(), "/time has " + std::to_string(nt) + " samples, expected at least 2");
+  if (nt < 2) throw BadFile(path.string(), "/time has " + std::to_string(nt) + " samples, expected at least 2", rebuild);
   for (hsize_t i = 1; i < nt; ++i)
     if (!(m.time[i] > m.time[i - 1]))
-      throw BadFile(path.string(), "/time is not strictly increasing at index " + std::to_string(i));
+      throw BadFile(path.string(), "/time is not strictly increasing at index " + std::to_string(i), rebuild);
   struct Item {
     const char* name;
     std::vector<double>* v;
@@ -117,9 +119,9 @@ MotionRecord read_motion(const std::filesystem::path& path) {
     throw BadFile(path.string(), "no deck-edge data (/deck_edge/points): deckflow and relmotion need it",
                   "make -f Makefile.pipeline motion");
   m.edge_points = r.read_f64("/deck_edge/points", &d, 2);
-  if (d[1] != 3) throw BadFile(path.string(), "/deck_edge/points must be [n_point, 3]");
+  if (d[1] != 3) throw BadFile(path.string(), "/deck_edge/points must be [n_point, 3]", rebuild);
   const hsize_t np = d[0];
-  if (np == 0) throw BadFile(path.string(), "/deck_edge/points is empty");
+  if (np == 0) throw BadFile(path.string(), "/deck_edge/points is empty", rebuild);
   r.expect_dims("/deck_edge/side", {np});
   m.edge_side = r.read_i32("/deck_edge/side");
   r.expect_dims("/deck_edge/normal", {np, 2});
@@ -128,10 +130,13 @@ MotionRecord read_motion(const std::filesystem::path& path) {
   m.rel_elev = r.read_f64("/deck_edge/relative_elevation");
   r.expect_dims("/deck_edge/water_velocity", {nt, np, 3});
   m.water_vel = r.read_f64("/deck_edge/water_velocity");
-  for (const auto* v : {&m.position, &m.velocity, &m.acceleration, &m.euler, &m.omega, &m.alpha, &m.rel_elev,
-                        &m.water_vel})
-    for (double x : *v)
-      if (!std::isfinite(x)) throw BadFile(path.string(), "non-finite value in a motion dataset");
+  for (const auto& [name, v] :
+       {std::pair<const char*, const std::vector<double>*>{"/time", &m.time}, {"/body/position", &m.position},
+        {"/body/velocity", &m.velocity}, {"/body/acceleration", &m.acceleration}, {"/body/euler", &m.euler},
+        {"/body/euler_rate", &m.euler_rate}, {"/body/euler_accel", &m.euler_accel}, {"/body/omega", &m.omega},
+        {"/body/alpha", &m.alpha}, {"/deck_edge/points", &m.edge_points}, {"/deck_edge/normal", &m.edge_normal},
+        {"/deck_edge/relative_elevation", &m.rel_elev}, {"/deck_edge/water_velocity", &m.water_vel}})
+    require_finite(path.string(), name, *v, rebuild);
   m.ship = r.attr_string("/", "ship");
   m.speed_ms = r.attr_f64("/", "speed_ms");
   m.heading_rad = r.attr_f64("/", "heading_rad");

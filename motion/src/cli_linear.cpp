@@ -42,6 +42,7 @@ RaoTable load_rao_table(const std::string& path, double heading_rad) {
     throw BadFile(path, fmt::format("no RAO at heading {} deg", units::rad_to_deg(heading_rad)),
                   "make -f Makefile.pipeline rao");
   RaoTable t;
+  t.source = path;
   t.heading_rad = heading_rad;
   t.omega = omega;
   const size_t nw = dw[0];

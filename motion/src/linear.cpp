@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "gw/errors.h"
 
 namespace gw::motion {
@@ -71,9 +73,11 @@ MotionRecord linear_motion(const sea::Sea& sea, const RaoTable& t, const std::ve
     for (auto& h : H) finite = finite && std::isfinite(h.real()) && std::isfinite(h.imag());
     if (!finite) {
       if (c.omega <= (t.omega.empty() ? 0.0 : t.omega.front()) || last_finite < 0 || c.omega < last_finite)
-        throw BadInput("rao", "omega",
-                       "RAO covering the sea's band from " + std::to_string(sea.band_low()) + " rad/s (component at " +
-                           std::to_string(c.omega) + " rad/s has no finite RAO)");
+        throw BadFile(t.source.empty() ? std::string("rao") : t.source,
+                      fmt::format("/rao_re, /rao_im: no finite RAO at the sea component of {:.6g} rad/s; expected "
+                                  "finite RAOs over the sea's band from {:.6g} rad/s (a wider [hydro] band?)",
+                                  c.omega, sea.band_low()),
+                      "make -f Makefile.pipeline rao");
       var_dropped += 0.5 * c.amplitude * c.amplitude;
       for (auto& h : H) h = 0;
     }

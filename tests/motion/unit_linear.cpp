@@ -120,5 +120,5 @@ TEST(LinearMotion, RaoMustCoverTheLowEndOfTheBand) {
   t.rao.erase(t.rao.begin(), t.rao.begin() + 300);
   gw::motion::LinearOptions o;
   o.duration_s = 10;
-  EXPECT_THROW(gw::motion::linear_motion(sea, t, edge_points(), o), gw::BadInput);
+  EXPECT_THROW(gw::motion::linear_motion(sea, t, edge_points(), o), gw::BadFile);  // the rao.h5 does not suit the sea: rebuild it
 }

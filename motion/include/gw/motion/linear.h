@@ -5,6 +5,7 @@
 // deckflow and loads can run on linear motions. Method and limits: docs/motion-linear.md.
 #pragma once
 #include <complex>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -20,6 +21,7 @@ using cplx = std::complex<double>;
 // RAOs of one heading, time dependence e^{+i omega_e t}, phase relative to the incident
 // wave elevation at the body origin (midships, calm waterline, centreplane).
 struct RaoTable {
+  std::string source;                 // the rao.h5 it was read from (for messages)
   std::vector<double> omega;          // wave frequencies, increasing
   std::vector<cplx> rao;              // [n_omega * 6]: surge, sway, heave (m/m), roll, pitch, yaw (rad/m)
   Eigen::Vector3d reference_point = Eigen::Vector3d::Zero();  // point whose translations rao gives (body)
