@@ -336,11 +336,33 @@ Domain build_deck_domain(const DeckModel& deck, const MotionInput& motion, const
   return d;
 }
 
+// A ship run's motion.h5 must be of this ship and of its current deck edge: a motion file of
+// another ship (or of an older ship file) would put its relative motion on the wrong deck.
+static void check_same_ship(const DeckModel& deck, const MotionInput& mi, const DeckRunOptions& opt) {
+  if (opt.ship_name.empty()) return;  // scenario-style runs on a bare deck model
+  const std::string target = schema::find("greenwater.motion").make_target;
+  const std::string ship_file = opt.grid.ship_file.empty() ? "the ship file" : opt.grid.ship_file;
+  if (mi.ship != opt.ship_name)
+    throw BadFile(mi.path.string(),
+                  fmt::format("attribute /@ship is '{}'; expected '{}', the ship of {}", mi.ship, opt.ship_name, ship_file),
+                  target);
+  if (deck.edge_points.empty()) return;
+  bool same = deck.edge_points.size() == mi.points.size();
+  for (size_t p = 0; same && p < mi.points.size(); ++p) same = (deck.edge_points[p].r - mi.points[p]).norm() < 1e-6;
+  if (!same)
+    throw BadFile(mi.path.string(),
+                  fmt::format("/deck_edge/points: {} points that are not the {} deck-edge points of {} (motion.h5 "
+                              "made from another version of the ship file?)",
+                              mi.points.size(), deck.edge_points.size(), ship_file),
+                  target);
+}
+
 DeckRunResult run_deck(const DeckModel& deck, const fs::path& motion_file, const DeckRunOptions& opt,
                        Provenance prov) {
   MotionInput mi = read_motion(motion_file);
   prov.add_input(motion_file);
-  Domain dom = build_deck_domain(deck, mi, opt.grid);
+  Domain dom = build_deck_domain(deck, mi, opt.grid);  // the ship's deck first, then whether motion.h5 fits it
+  check_same_ship(deck, mi, opt);
   Params p = opt.params;
   if (!(p.h_valid_max > 0) || std::isinf(p.h_valid_max)) {
     // Shallow-water validity: phase-speed error sqrt(kh / tanh kh) - 1 < 10 % (kh < 0.55) for

@@ -55,6 +55,7 @@ struct Kinematics {
   std::vector<double> rel_elev;     // [n_time*np]
   std::vector<double> edge_acc;     // [n_time*np*3], body axes (used when !rigid)
   double speed = 0, rho = units::rho_sea, g = units::g;
+  std::string ship;  // motion.h5's /@ship (empty for deckflow's copies)
 
   // false when t is outside the record.
   bool at(double t, const Eigen::Vector3d& r, double& h, Eigen::Vector3d& a) const {
@@ -106,6 +107,7 @@ Kinematics from_motion(const fs::path& p) {
   k.speed = m.speed_ms;
   k.rho = m.rho;
   k.g = m.g;
+  k.ship = m.ship;
   return k;
 }
 
@@ -223,6 +225,12 @@ int run(const Options& o) {
 
   // Kinematics for the §4.1 split: an explicit motion.h5 first, else deckflow's copies.
   std::optional<Kinematics> kin = o.motion.empty() ? from_deckflow(in, time) : from_motion(o.motion);
+  // An explicit motion.h5 must be of the ship deckflow.h5 was run for (its /@case).
+  if (kin && !kin->ship.empty() && in.has_attr("/", "case") && in.attr_string("/", "case") != kin->ship)
+    throw BadFile(kin->source,
+                  fmt::format("attribute /@ship is '{}'; expected '{}', the ship of {}", kin->ship,
+                              in.attr_string("/", "case"), f.string()),
+                  "make -f Makefile.pipeline motion");
   const double rho = kin ? kin->rho : units::rho_sea;
   const double g = kin ? kin->g : units::g;
   if (o.speed_kn && !(*o.speed_kn >= 0 && *o.speed_kn < 100))
