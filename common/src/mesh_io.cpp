@@ -314,6 +314,16 @@ Mesh read_stl(const std::filesystem::path& path, double weld_tol) {
       const bool at_end = (in >> std::ws).eof();
       return BadFile(file, fmt::format("{}ASCII STL facet {}: expected {}", at_end ? "truncated " : "", f, expected));
     };
+    // Numbers as tokens through strtod, which reads nan and inf (operator>> does not): a facet
+    // normal of nan (some exporters write it for slivers) is read and ignored, a non-finite
+    // vertex named as such.
+    auto number = [&](double& v) {
+      std::string t;
+      if (!(in >> t)) return false;
+      char* end = nullptr;
+      v = std::strtod(t.c_str(), &end);
+      return end != t.c_str() && *end == '\0';
+    };
     while (in >> tok) {
       if (tok == "endsolid") {
         ended = true;
@@ -323,7 +333,7 @@ Mesh read_stl(const std::filesystem::path& path, double weld_tol) {
       ++facet;
       std::string w;
       double nx, ny, nz;
-      if (!(in >> w >> nx >> ny >> nz) || w != "normal")
+      if (!(in >> w) || w != "normal" || !number(nx) || !number(ny) || !number(nz))
         throw bad(facet, "'normal nx ny nz'");
       std::string o, l;
       if (!(in >> o >> l) || o != "outer" || l != "loop")
@@ -331,9 +341,12 @@ Mesh read_stl(const std::filesystem::path& path, double weld_tol) {
       Eigen::Vector3d v[3];
       for (int k = 0; k < 3; ++k) {
         double x, y, z;
-        if (!(in >> w >> x >> y >> z) || w != "vertex")
+        if (!(in >> w) || w != "vertex" || !number(x) || !number(y) || !number(z))
           throw bad(facet, fmt::format("3 'vertex x y z' lines, found {}", k));
         v[k] = Eigen::Vector3d(x, y, z);
+        if (!v[k].allFinite())
+          throw BadFile(file, fmt::format("ASCII STL facet {}, vertex {}: non-finite coordinate; expected finite numbers",
+                                          facet, k + 1));
       }
       std::string el, ef;
       if (!(in >> el >> ef) || el != "endloop" || ef != "endfacet")
