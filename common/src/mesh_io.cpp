@@ -353,6 +353,12 @@ Mesh read_stl(const std::filesystem::path& path, double weld_tol) {
         throw bad(facet, "'endloop endfacet' (a facet has 3 vertices)");
       add_tri(v[0], v[1], v[2]);
     }
+    // Some binary writers start the header with "solid": with no facet read and a binary-sized
+    // file, say what the binary reading found too.
+    if (!ended && facet == 0 && data.size() >= 84)
+      throw BadFile(file, fmt::format("neither ASCII STL (starts with 'solid' but has no facet) nor binary STL (header "
+                                      "says {} facets = {} bytes, file has {} bytes: truncated?)",
+                                      count, 84 + 50ull * count, data.size()));
     if (!ended) throw BadFile(file, fmt::format("truncated ASCII STL: no 'endsolid' after {} facets", facet));
     if (facet == 0) throw BadFile(file, "ASCII STL holds no facets (expected at least one)");
   } else if (data.size() >= 84) {

@@ -240,7 +240,7 @@ class Nc {
     if (!fs::exists(p)) throw gw::BadFile(path_, "no such file");
     if (H5Fis_hdf5(path_.c_str()) <= 0) throw gw::BadFile(path_, "not a NetCDF4 (HDF5) file");
     f_ = gw::h5::Handle(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-    if (!f_) throw gw::BadFile(path_, "cannot open as HDF5");
+    if (!f_) throw gw::BadFile(path_, "cannot open as HDF5 (NetCDF-4): truncated or corrupt? expected a Capytaine dataset");
   }
   const std::string& path() const { return path_; }
   bool has(const std::string& v) const {

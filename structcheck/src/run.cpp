@@ -107,6 +107,7 @@ int run_loads(const Options& o, const Section& s) {
   if (surface.empty())
     throw BadInput(s.file.string(), "surface", "a loads surface group (or give --surface) in --loads mode");
   h5::Reader in(o.loads, "greenwater.loads");
+  const std::string rebuild = schema::find("greenwater.loads").make_target;
   const std::string g = "/surfaces/" + surface;
   if (!in.has(g + "/max_pressure")) {
     std::string known;
@@ -118,12 +119,12 @@ int run_loads(const Options& o, const Section& s) {
   h5::Dims td;
   auto time = in.read_f64("/time", &td, 1);
   auto pmax = in.read_f64(g + "/max_pressure", nullptr, 1);
-  if (pmax.size() != time.size()) throw BadFile(o.loads.string(), g + "/max_pressure: length differs from /time");
+  if (pmax.size() != time.size()) throw BadFile(o.loads.string(), g + "/max_pressure: length differs from /time", rebuild);
   auto peaks = in.read_f64(g + "/stats/max_pressure/peaks", nullptr, 1);
   auto peak_t = in.read_f64(g + "/stats/max_pressure/peak_times", nullptr, 1);
-  if (peaks.size() != peak_t.size()) throw BadFile(o.loads.string(), g + "/stats/max_pressure: peaks/peak_times differ");
+  if (peaks.size() != peak_t.size()) throw BadFile(o.loads.string(), g + "/stats/max_pressure: peaks/peak_times differ", rebuild);
   for (double v : pmax)
-    if (!std::isfinite(v)) throw BadFile(o.loads.string(), g + "/max_pressure: non-finite value");
+    if (!std::isfinite(v)) throw BadFile(o.loads.string(), g + "/max_pressure: non-finite value; expected finite pressures", rebuild);
   std::vector<double> cp = peaks, ct = peak_t;
   if (cp.empty()) {
     size_t imax = 0;
