@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -206,15 +207,27 @@ Mesh read_gdf(const std::filesystem::path& path) {
   m.source = file;
   m.half_y = isy == 1;
   m.vertices.reserve(4 * npan);
+  // Coordinates as tokens through strtod, which (unlike operator>>) reads nan and inf: a
+  // non-finite coordinate is named as such, not as a truncated file.
+  auto coordinate = [&](long p, int k, double& v) {
+    std::string tok;
+    if (!(in >> tok))
+      throw BadFile(file, fmt::format("truncated GDF: panel {} of {} (NPAN) has only {} of 4 vertices", p + 1, npan, k));
+    char* end = nullptr;
+    v = std::strtod(tok.c_str(), &end);
+    if (end == tok.c_str() || *end != '\0')
+      throw BadFile(file, fmt::format("panel {} of {} (NPAN), vertex {}: '{}' is not a number; expected x y z", p + 1,
+                                      npan, k + 1, tok));
+    if (!std::isfinite(v))
+      throw BadFile(file, fmt::format("panel {}, vertex {}: non-finite coordinate '{}'; expected finite numbers", p + 1,
+                                      k + 1, tok));
+  };
   for (long p = 0; p < npan; ++p) {
     for (int k = 0; k < 4; ++k) {
       double x, y, z;
-      if (!(in >> x >> y >> z)) {
-        throw BadFile(file, fmt::format("truncated or non-numeric GDF: panel {} of {} (NPAN) has only {} of 4 vertices",
-                                        p + 1, npan, k));
-      }
-      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-        throw BadFile(file, fmt::format("panel {}: non-finite coordinate", p + 1));
+      coordinate(p, k, x);
+      coordinate(p, k, y);
+      coordinate(p, k, z);
       m.vertices.emplace_back(x * ulen, y * ulen, z * ulen);
     }
     int b = static_cast<int>(4 * p);
@@ -301,6 +314,16 @@ Mesh read_stl(const std::filesystem::path& path, double weld_tol) {
       const bool at_end = (in >> std::ws).eof();
       return BadFile(file, fmt::format("{}ASCII STL facet {}: expected {}", at_end ? "truncated " : "", f, expected));
     };
+    // Numbers as tokens through strtod, which reads nan and inf (operator>> does not): a facet
+    // normal of nan (some exporters write it for slivers) is read and ignored, a non-finite
+    // vertex named as such.
+    auto number = [&](double& v) {
+      std::string t;
+      if (!(in >> t)) return false;
+      char* end = nullptr;
+      v = std::strtod(t.c_str(), &end);
+      return end != t.c_str() && *end == '\0';
+    };
     while (in >> tok) {
       if (tok == "endsolid") {
         ended = true;
@@ -310,7 +333,7 @@ Mesh read_stl(const std::filesystem::path& path, double weld_tol) {
       ++facet;
       std::string w;
       double nx, ny, nz;
-      if (!(in >> w >> nx >> ny >> nz) || w != "normal")
+      if (!(in >> w) || w != "normal" || !number(nx) || !number(ny) || !number(nz))
         throw bad(facet, "'normal nx ny nz'");
       std::string o, l;
       if (!(in >> o >> l) || o != "outer" || l != "loop")
@@ -318,15 +341,24 @@ Mesh read_stl(const std::filesystem::path& path, double weld_tol) {
       Eigen::Vector3d v[3];
       for (int k = 0; k < 3; ++k) {
         double x, y, z;
-        if (!(in >> w >> x >> y >> z) || w != "vertex")
+        if (!(in >> w) || w != "vertex" || !number(x) || !number(y) || !number(z))
           throw bad(facet, fmt::format("3 'vertex x y z' lines, found {}", k));
         v[k] = Eigen::Vector3d(x, y, z);
+        if (!v[k].allFinite())
+          throw BadFile(file, fmt::format("ASCII STL facet {}, vertex {}: non-finite coordinate; expected finite numbers",
+                                          facet, k + 1));
       }
       std::string el, ef;
       if (!(in >> el >> ef) || el != "endloop" || ef != "endfacet")
         throw bad(facet, "'endloop endfacet' (a facet has 3 vertices)");
       add_tri(v[0], v[1], v[2]);
     }
+    // Some binary writers start the header with "solid": with no facet read and a binary-sized
+    // file, say what the binary reading found too.
+    if (!ended && facet == 0 && data.size() >= 84)
+      throw BadFile(file, fmt::format("neither ASCII STL (starts with 'solid' but has no facet) nor binary STL (header "
+                                      "says {} facets = {} bytes, file has {} bytes: truncated?)",
+                                      count, 84 + 50ull * count, data.size()));
     if (!ended) throw BadFile(file, fmt::format("truncated ASCII STL: no 'endsolid' after {} facets", facet));
     if (facet == 0) throw BadFile(file, "ASCII STL holds no facets (expected at least one)");
   } else if (data.size() >= 84) {
@@ -413,6 +445,21 @@ MeshReport inspect_mesh(const Mesh& m) {
     int c[4];
     int n = distinct_cycle(m.faces[f], c);
     bool bad = n < 3;
+    if (n == 4) {
+      // A simple quadrilateral splits along at least one diagonal into two triangles facing the
+      // same way; a twisted one (a bow tie, its edges crossing) along neither.
+      const auto& v0 = m.vertices[c[0]];
+      const auto& v1 = m.vertices[c[1]];
+      const auto& v2 = m.vertices[c[2]];
+      const auto& v3 = m.vertices[c[3]];
+      const bool split02 = (v1 - v0).cross(v2 - v0).dot((v2 - v0).cross(v3 - v0)) < 0;
+      const bool split13 = (v2 - v1).cross(v3 - v1).dot((v3 - v1).cross(v0 - v1)) < 0;
+      if (split02 && split13) {
+        ++r.self_intersecting;
+        if (r.first_self_intersecting_face < 0) r.first_self_intersecting_face = f;
+        continue;
+      }
+    }
     if (!bad) {
       // Area of the polygon (fan from corner 0), and each triangle of a quad must be non-degenerate.
       Eigen::Vector3d a = Eigen::Vector3d::Zero();
@@ -466,6 +513,10 @@ void check_mesh(const Mesh& m, MeshKind kind) {
     if (!m.vertices[i].allFinite())
       throw BadFile(file, fmt::format("vertex {} has a non-finite coordinate; expected finite numbers", i + 1));
   MeshReport r = inspect_mesh(m);
+  if (r.self_intersecting > 0)
+    throw BadFile(file, fmt::format("{} self-intersecting panel(s) (twisted quadrilaterals whose edges cross), first is "
+                                    "panel {}; expected corners in order around each panel",
+                                    r.self_intersecting, r.first_self_intersecting_face + 1));
   if (r.degenerate > 0) {
     throw BadFile(file, fmt::format("{} degenerate panel(s) (zero area or fewer than 3 distinct corners), first is "
                                     "panel {}; expected panels of positive area",
@@ -499,6 +550,10 @@ void check_mesh(const Mesh& m, MeshKind kind) {
     throw BadFile(file, fmt::format("normals point into the body (enclosed volume {:.6g} m^3 < 0); expected "
                                     "normals pointing out of the body into the water",
                                     r.signed_volume));
+}
+
+void check_hull_mesh(const Mesh& m) {
+  check_mesh(m, inspect_mesh(m).open_edges_waterline > 0 ? MeshKind::wetted : MeshKind::closed);
 }
 
 }  // namespace gw
