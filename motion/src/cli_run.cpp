@@ -49,23 +49,22 @@ double roll_damping_from_ratio(const HydroDb& h, double zeta) {
 }
 
 // PID gains of the course keeper by pole placement on the yaw equation alone,
-//   (I66 + A66(0)) psi'' = -(D_hull + D_rudder) psi' - N_delta delta,  delta = kp psi + kd psi' + ki int psi,
+//   (I66 + A66(0)) psi'' = -N_delta delta,  delta = kp psi + kd psi' + ki int psi,
 // closed-loop natural period 2.5 L/U, damping ratio 0.8, integral zero at omega_n / 10 (kp does
-// not depend on speed; CG47 at 18 kn: kp 6.0, kd 16 s, ki 0.087/s). The fixed gains used before
-// (kp 3, kd 25 s, ki 0.03/s, set on the CG47) left a 335 m ship at 10 kn at 0.1 of critical
-// damping: a slow yaw oscillation that grew with the rudder saturating, until the heading was
-// 50 deg off. The yaw inertia is taken at the lowest frequency
-// of hydro.h5 (the loop is far slower than the waves); the sway coupling (Munk moment) is left out
-// of the design, which the 0.8 damping ratio allows for.
-static void tune_autopilot(const HydroDb& hydro, double U, double L, double rho, double hull_nr, Autopilot& ap) {
+// not depend on speed; CG47 at 18 kn: kp 6.0, kd 67 s, ki 0.087/s). The hull's and the rudder's
+// own yaw damping are left out of the design: the sway coupling (Munk moment) takes much of it
+// back, and a design that subtracted them gave the 378 at 18 kn kd = 5 s, a yaw that grew to 119
+// deg. The fixed gains used before (kp 3, kd 25 s, ki 0.03/s, set on the CG47) left a 335 m ship
+// at 10 kn at 0.1 of critical damping: a slow yaw oscillation that grew with the rudder
+// saturating, until the heading was 50 deg off.
+static void tune_autopilot(const HydroDb& hydro, double U, double L, double rho, Autopilot& ap) {
   const double inertia = hydro.M(5, 5) + (hydro.A.empty() ? hydro.A_inf(5, 5) : hydro.A.front()(5, 5));
   const double q = 0.5 * rho * ap.area_m2 * U * U * ap.lift_slope;  // rudder side force per radian
   const double n_delta = q * std::abs(ap.x_m);
   if (!(inertia > 0) || !(n_delta > 0) || !(U > 0)) return;
-  const double damping = std::max(0.0, -hull_nr) + q * ap.x_m * ap.x_m / U;  // rudder: inflow angle x r / U
   const double wn = 2.0 * M_PI / (2.5 * L / U), zeta = 0.8;
   ap.kp = inertia * wn * wn / n_delta;
-  ap.kd = std::max(0.0, (2.0 * zeta * wn * inertia - damping) / n_delta);
+  ap.kd = 2.0 * zeta * wn * inertia / n_delta;
   ap.ki = ap.kp * wn / 10.0;
 }
 
@@ -151,7 +150,7 @@ void configure_ship(const Ship& ship, const HydroDb& hydro, double U, const Ship
   hl.yr = -tl2 * (-0.5 + 2.2 * B / L - 0.080 * B / T) * q2 * L - U * a22;
   hl.nv = -tl2 * (0.5 + 2.4 * T / L) * q2 * L + U * a22;
   hl.nr = -tl2 * (0.25 + 0.039 * B / T - 0.56 * B / L) * q2 * L * L;
-  if (ap.enabled) tune_autopilot(hydro, U, L, rho, hl.enabled ? hl.nr : 0.0, ap);
+  if (ap.enabled) tune_autopilot(hydro, U, L, rho, ap);
 }
 
 DecayFit fit_decay(const std::vector<double>& t, const std::vector<double>& x) {
