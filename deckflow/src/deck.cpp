@@ -426,7 +426,7 @@ DeckRunResult run_deck(const DeckModel& deck, const fs::path& motion_file, const
   w.write("/body/omega", flat(mi.omega).data(), {nt, 3});
   w.write("/body/alpha", flat(mi.alpha).data(), {nt, 3});
   w.commit();
-  write_xdmf(opt.out, dom.nx, dom.ny, dom.x0, dom.y0, dom.dx, dom.dy, rec.field_times());
+  write_xdmf(opt.out, dom, rec.field_times());
   return res;
 }
 

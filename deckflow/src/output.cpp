@@ -2,10 +2,102 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "gw/errors.h"
 
 #include "gw/units.h"
 
 namespace gw::deckflow {
+
+namespace fs = std::filesystem;
+
+std::vector<double> deck_node_xyz(const Domain& d) {
+  const int mx = d.nx + 1, my = d.ny + 1;
+  std::vector<double> xyz(size_t(mx) * my * 3, 0.0);
+  std::vector<int> from(size_t(mx) * my, -1);  // the node whose z this node takes (itself: its own)
+  std::deque<int> queue;
+  for (int j = 0; j < my; ++j)
+    for (int i = 0; i < mx; ++i) {
+      const size_t n = size_t(j) * mx + i;
+      xyz[3 * n] = d.x0 + i * d.dx, xyz[3 * n + 1] = d.y0 + j * d.dy;
+      double z = 0;
+      int count = 0;
+      for (int jj = j - 1; jj <= j; ++jj)
+        for (int ii = i - 1; ii <= i; ++ii)
+          if (d.is_fluid(ii, jj)) z += d.zb[size_t(jj) * d.nx + ii], ++count;
+      if (count) xyz[3 * n + 2] = z / count, from[n] = int(n), queue.push_back(int(n));
+    }
+  while (!queue.empty()) {
+    const int n = queue.front();
+    queue.pop_front();
+    const int i = n % mx, j = n / mx;
+    const int nb[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
+    for (const auto& q : nb) {
+      if (q[0] < 0 || q[1] < 0 || q[0] >= mx || q[1] >= my) continue;
+      const size_t m = size_t(q[1]) * mx + q[0];
+      if (from[m] >= 0) continue;
+      from[m] = from[size_t(n)];
+      xyz[3 * m + 2] = xyz[3 * size_t(from[m]) + 2];
+      queue.push_back(int(m));
+    }
+  }
+  return xyz;
+}
+
+// XDMF 3 with the hyperslab in the HDF reference ("file:/path|start:stride:count:dims"): ParaView's
+// default reader (Xdmf3ReaderS) skips attributes given as HyperSlab or Function items (their
+// type is unknown before they are read), which left the previous sidecar without fields; the
+// legacy "XDMF Reader" (xdmf2) does not read this form.
+void write_xdmf(const fs::path& h5, const Domain& d, const std::vector<double>& times) {
+  fs::path x = h5;
+  x.replace_extension(".xdmf");
+  fs::path tmp = x.string() + ".tmp";
+  {
+    std::ofstream o(tmp);
+    if (!o) throw IoError(tmp.string(), "cannot write");
+    const std::string f = h5.filename().string();
+    const int nx = d.nx, ny = d.ny;
+    const size_t nt = times.size();
+    o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
+      << "<Grid Name=\"deckflow\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (size_t k = 0; k < nt; ++k) {
+      o << fmt::format("<Grid Name=\"t{}\" GridType=\"Uniform\">\n<Time Value=\"{:.17g}\"/>\n", k, times[k])
+        << fmt::format("<Topology TopologyType=\"3DSMesh\" Dimensions=\"1 {} {}\"/>\n", ny + 1, nx + 1)
+        << "<Geometry GeometryType=\"XYZ\">\n"
+        << fmt::format("<DataItem Dimensions=\"{} 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">{}:/grid/node_xyz"
+                       "</DataItem>\n</Geometry>\n",
+                       size_t(ny + 1) * size_t(nx + 1), f);
+      auto field = [&](const char* name, const char* type, const char* path, int ncomp) {
+        const std::string c = ncomp > 1 ? fmt::format(" {}", ncomp) : "";
+        o << fmt::format("<Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Cell\">\n", name, type)
+          << fmt::format("<DataItem Dimensions=\"1 {} {}{}\" NumberType=\"Float\" Precision=\"4\" Format=\"HDF\">"
+                         "{}:{}|{} 0 0{}:1 1 1{}:1 {} {}{}:{} {} {}{}</DataItem>\n</Attribute>\n",
+                         ny, nx, c, f, path, k, ncomp > 1 ? " 0" : "", ncomp > 1 ? " 1" : "", ny, nx, c, nt, ny, nx, c);
+      };
+      field("h", "Scalar", "/fields/h", 1);
+      field("velocity", "Vector", "/fields/velocity", 3);
+      field("hu", "Scalar", "/fields/hu", 1);
+      field("hv", "Scalar", "/fields/hv", 1);
+      o << "<Attribute Name=\"z_bed\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
+        << fmt::format("<DataItem Dimensions=\"1 {} {}\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">{}:/grid/z_bed"
+                       "</DataItem>\n</Attribute>\n",
+                       ny, nx, f)
+        << "<Attribute Name=\"mask\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
+        << fmt::format("<DataItem Dimensions=\"1 {} {}\" NumberType=\"UChar\" Precision=\"1\" Format=\"HDF\">{}:/grid/mask"
+                       "</DataItem>\n</Attribute>\n</Grid>\n",
+                       ny, nx, f);
+    }
+    o << "</Grid>\n</Domain>\n</Xdmf>\n";
+    if (!o) throw IoError(tmp.string(), "write failed");
+  }
+  std::error_code ec;
+  fs::rename(tmp, x, ec);
+  if (ec) throw IoError(x.string(), "cannot rename from " + tmp.string());
+}
 
 Recorder::Recorder(const Solver& s, int field_every, size_t n_time)
     : s_(s), every_(field_every < 1 ? 1 : field_every) {
@@ -78,8 +170,22 @@ void Recorder::write(h5::Writer& w, const std::string& case_name,
   w.write("/fields/h", fh_.data(), {nf, ny, nx}, true);
   w.write("/fields/hu", fhu_.data(), {nf, ny, nx}, true);
   w.write("/fields/hv", fhv_.data(), {nf, ny, nx}, true);
-  // Panel series: f32, each value the double result rounded once; one buffer serves them all.
-  std::vector<float> buf;
+  w.write("/grid/node_xyz", deck_node_xyz(d).data(), {ny + 1, nx + 1, 3});
+  // One f32 buffer serves the velocity field and then every panel series (each value the double
+  // result rounded once).
+  std::vector<float> buf(fh_.size() * 3);
+  {
+    // Velocity relative to the deck (u, v, 0) for viewers: hu/h, hv/h, 0 where no momentum is
+    // carried (h <= h_min); the third component makes it a 3-vector ParaView can glyph.
+    const double hmin = s_.params().h_min;
+    for (size_t c = 0; c < fh_.size(); ++c) {
+      const bool moving = double(fh_[c]) > hmin;
+      buf[3 * c] = moving ? float(double(fhu_[c]) / double(fh_[c])) : 0.0f;
+      buf[3 * c + 1] = moving ? float(double(fhv_[c]) / double(fh_[c])) : 0.0f;
+      buf[3 * c + 2] = 0.0f;
+    }
+    w.write("/fields/velocity", buf.data(), {nf, ny, nx, 3}, true);
+  }
   auto series = [&](const std::string& path, size_t np, auto value) {
     buf.resize(nt * np);
     for (size_t k = 0; k < nt; ++k)

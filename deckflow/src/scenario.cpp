@@ -346,43 +346,6 @@ Scenario load_scenario(const fs::path& path) {
   return sc;
 }
 
-void write_xdmf(const fs::path& h5, int nx, int ny, double x0, double y0, double dx, double dy,
-                const std::vector<double>& times) {
-  fs::path x = h5;
-  x.replace_extension(".xdmf");
-  fs::path tmp = x.string() + ".tmp";
-  {
-    std::ofstream o(tmp);
-    if (!o) throw IoError(tmp.string(), "cannot write");
-    const std::string f = h5.filename().string();
-    o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
-      << "<Grid Name=\"deckflow\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (size_t k = 0; k < times.size(); ++k) {
-      o << fmt::format("<Grid Name=\"t{}\" GridType=\"Uniform\">\n<Time Value=\"{:.17g}\"/>\n", k, times[k])
-        << fmt::format("<Topology TopologyType=\"2DCoRectMesh\" Dimensions=\"{} {}\"/>\n", ny + 1, nx + 1)
-        << "<Geometry GeometryType=\"ORIGIN_DXDY\">\n"
-        << fmt::format("<DataItem Dimensions=\"2\" Format=\"XML\">{:.17g} {:.17g}</DataItem>\n", y0, x0)
-        << fmt::format("<DataItem Dimensions=\"2\" Format=\"XML\">{:.17g} {:.17g}</DataItem>\n", dy, dx)
-        << "</Geometry>\n";
-      for (const char* a : {"h", "hu", "hv"}) {
-        o << fmt::format("<Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Cell\">\n", a)
-          << fmt::format("<DataItem ItemType=\"HyperSlab\" Dimensions=\"{} {}\" Type=\"HyperSlab\">\n", ny, nx)
-          << fmt::format("<DataItem Dimensions=\"3 3\" Format=\"XML\">{} 0 0 1 1 1 1 {} {}</DataItem>\n", k, ny, nx)
-          << fmt::format("<DataItem Dimensions=\"{} {} {}\" NumberType=\"Float\" Precision=\"4\" "
-                         "Format=\"HDF\">{}:/fields/{}</DataItem>\n",
-                         times.size(), ny, nx, f, a)
-          << "</DataItem>\n</Attribute>\n";
-      }
-      o << "</Grid>\n";
-    }
-    o << "</Grid>\n</Domain>\n</Xdmf>\n";
-    if (!o) throw IoError(tmp.string(), "write failed");
-  }
-  std::error_code ec;
-  fs::rename(tmp, x, ec);
-  if (ec) throw IoError(x.string(), "cannot rename from " + tmp.string());
-}
-
 ScenarioResult run_scenario(const Scenario& sc, const RunOptions& opt, const Provenance* prov) {
   Params p = sc.params;
   if (opt.threads > 0) p.threads = opt.threads;
@@ -448,8 +411,7 @@ ScenarioResult run_scenario(const Scenario& sc, const RunOptions& opt, const Pro
       w.write("/probes/force", fv.data(), {r.t.size(), sc.force_probes.size()});
     }
     w.commit();
-    const Domain& d = sc.domain;
-    write_xdmf(opt.out, d.nx, d.ny, d.x0, d.y0, d.dx, d.dy, rec.field_times());
+    write_xdmf(opt.out, sc.domain, rec.field_times());
   }
   if (!opt.probes_csv.empty()) {
     fs::path tmp = opt.probes_csv.string() + ".tmp";

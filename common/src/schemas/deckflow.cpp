@@ -36,9 +36,19 @@ FileSchema deckflow_schema() {
       {"/grid/y", "f64", "[ny]", "m", "deck", "cell-centre y of the grid rows"},
       {"/grid/mask", "u8", "[ny, nx]", "1", "none", "1 where the cell is deck (water may be there), 0 outside or solid"},
       {"/grid/z_bed", "f64", "[ny, nx]", "m", "body", "bed (deck) elevation at the cell centre"},
+      {"/grid/node_xyz", "f64", "[ny + 1, nx + 1, 3]", "m", "body",
+       "grid nodes (cell corners) on the deck surface, for viewers: x, y of the node, z the mean bed of the deck "
+       "cells around it (a node touching none takes the z of the nearest node that does); the XDMF sidecar's "
+       "geometry. Written since 17 Dec 2026 (older version-2 files lack it)",
+       true},
       {"/fields/h", "f32", "[n_field, ny, nx]", "m", "deck", "water depth at /fields/time (compressed)"},
       {"/fields/hu", "f32", "[n_field, ny, nx]", "m^2/s", "deck", "x-discharge per metre, velocity relative to the deck"},
       {"/fields/hv", "f32", "[n_field, ny, nx]", "m^2/s", "deck", "y-discharge per metre, velocity relative to the deck"},
+      {"/fields/velocity", "f32", "[n_field, ny, nx, 3]", "m/s", "deck",
+       "velocity relative to the deck (u, v, 0) = (hu/h, hv/h, 0) from the stored f32 fields, 0 where h <= h_min "
+       "(no momentum); for viewers (the XDMF sidecar's vector). Written since 17 Dec 2026 (older version-2 files "
+       "lack it)",
+       true},
       {"/fields/time", "f64", "[n_field]", "s", "none",
        "times of the stored fields: every --field-every-th output time (ship runs: default about every 0.5 s, "
        "docs/deckflow.md; scenarios: every output time)"},
@@ -98,7 +108,9 @@ FileSchema deckflow_schema() {
              "rho g_n h. Wall panels are runs of grid faces along one wall with one axis-aligned normal.",
              "Validation scenarios (deckflow scenario) write the same file with the tank floor as `deck` and the "
              "tank walls and blocks as `bulkhead` panels named in panel_name.",
-             "An XDMF sidecar (same name, .xdmf) lets ParaView open /fields as an animation.",
+             "An XDMF 3 sidecar (same name, .xdmf) lets ParaView open /fields as an animation: the cells on the deck "
+             "surface /grid/node_xyz (x forward, y to port, z up, body axes), cell fields h, velocity (vector), hu, "
+             "hv, z_bed, mask; open it with ParaView's default Xdmf3 reader (docs/deckflow.md).",
              "The per-time panel series (/surfaces/{group}/force, pressure, wetted_area, pressure_wetted) are single "
              "precision: each value is the solver's double result rounded once to f32 (relative error <= 2^-24 = "
              "6e-8, far below the model's accuracy); they are chunked along time, shuffled and deflated. Geometry, "

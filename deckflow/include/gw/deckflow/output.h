@@ -2,6 +2,7 @@
 // schema (common/src/schemas/deckflow.cpp).
 #pragma once
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,16 @@
 #include "gw/h5.h"
 
 namespace gw::deckflow {
+
+// Grid nodes of the deck surface for viewers, row-major [(ny + 1) * (nx + 1) * 3]: x, y of the
+// node and z the mean bed of the deck cells around it; a node touching no deck cell takes the z
+// of the nearest node that does (breadth-first), so the outline carries no spikes to z = 0.
+std::vector<double> deck_node_xyz(const Domain& d);
+
+// Writes "<h5>.xdmf" next to a deckflow file so that ParaView (its default Xdmf3 reader) shows
+// /fields as an animation on the deck surface /grid/node_xyz: depth, discharges, the velocity
+// vector and the static bed and mask (docs/deckflow.md, "Viewing in ParaView").
+void write_xdmf(const std::filesystem::path& h5, const Domain& d, const std::vector<double>& field_times);
 
 class Recorder {
  public:

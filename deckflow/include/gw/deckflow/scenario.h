@@ -73,8 +73,5 @@ struct RunOptions {
 
 ScenarioResult run_scenario(const Scenario& sc, const RunOptions& opt, const Provenance* prov = nullptr);
 
-// Writes "<h5>.xdmf" next to a deckflow file so ParaView shows /fields as an animation.
-void write_xdmf(const std::filesystem::path& h5, int nx, int ny, double x0, double y0, double dx, double dy,
-                const std::vector<double>& field_times);
 
 }  // namespace gw::deckflow
