@@ -347,6 +347,14 @@ DeckRunResult run_deck(const DeckModel& deck, const fs::path& motion_file, const
     // the shortest wave the scheme carries well (16 cells): h < 0.55 * 16 dx / (2 pi) = 1.4 dx.
     p.h_valid_max = 0.55 * 16.0 * std::max(dom.dx, dom.dy) / (2 * units::pi);
   }
+  if (std::isinf(p.h_abort)) {
+    // No water on deck stands ten times deeper than the highest sea above the deck edge or the
+    // tallest wall holding it (a bore reflected on a wall reaches about three times its depth).
+    double top = 1.0;
+    for (double e : mi.rel_elev) top = std::max(top, e);
+    for (const auto& w : deck.walls) top = std::max(top, w.height_m);
+    p.h_abort = 10.0 * top;
+  }
   MotionEnvironment env(mi);
   Solver s(dom, p, env);
   const int nfluid = s.n_deck_panels();
@@ -361,6 +369,13 @@ DeckRunResult run_deck(const DeckModel& deck, const fs::path& motion_file, const
     const double dt = mi.n_time() > 1 ? (mi.t.back() - mi.t.front()) / double(mi.n_time() - 1) : 1.0;
     every = std::max(1, int(std::lround(opt.field_interval_s / dt)));
   }
+  {
+    const RunSize rs = estimate_run(dom, mi.n_time(), every, mi.n_point());
+    spdlog::info("deckflow: estimated output {:.3g} GB before compression, peak memory {:.3g} GB", rs.output_bytes / 1e9,
+                 rs.memory_bytes / 1e9);
+    check_run_size(rs, opt.max_output_gb, opt.max_memory_gb,
+                   fmt::format("this deck run ({})", opt.grid.ship_file.empty() ? motion_file.string() : opt.grid.ship_file));
+  }
   spdlog::info("deckflow: storing h, hu, hv every {} motion time(s) ({:.3g} s)", every,
                mi.n_time() > 1 ? every * (mi.t.back() - mi.t.front()) / double(mi.n_time() - 1) : 0.0);
   Recorder rec(s, every, mi.n_time());
@@ -372,7 +387,17 @@ DeckRunResult run_deck(const DeckModel& deck, const fs::path& motion_file, const
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
   for (size_t k = 1; k < mi.n_time(); ++k) {
     s.reset_interval(false);
-    s.advance_to(mi.t[k]);
+    try {
+      s.advance_to(mi.t[k]);
+    } catch (const NumericalFailure& e) {
+      // Name the input that drives the flow: the largest body acceleration in the motion file.
+      double amax = 0, tmax = 0;
+      for (size_t q = 0; q < mi.n_time(); ++q)
+        if (mi.acc[q].norm() > amax) amax = mi.acc[q].norm(), tmax = mi.t[q];
+      throw NumericalFailure(fmt::format("{} ({}: largest body acceleration {:.3g} m/s^2 at t = {:.4g} s; between "
+                                         "motion times {:.6g} and {:.6g} s)",
+                                         e.what(), motion_file.string(), amax, tmax, mi.t[k - 1], mi.t[k]));
+    }
     rec.record();
     res.max_volume = std::max(res.max_volume, s.volume());
     prog.update(s.time());

@@ -99,6 +99,52 @@ void write_xdmf(const fs::path& h5, const Domain& d, const std::vector<double>& 
   if (ec) throw IoError(x.string(), "cannot rename from " + tmp.string());
 }
 
+RunSize estimate_run(const Domain& d, size_t n_time, int field_every, size_t n_edge_points) {
+  const double nt = double(n_time), ncell = double(d.nx) * double(d.ny);
+  const double nf = std::ceil(nt / double(std::max(1, field_every)));
+  double ndeck = 0;
+  for (uint8_t f : d.fluid) ndeck += f ? 1 : 0;
+  const double nwall = double(d.wall_panels.size()), np = double(n_edge_points);
+  const double f4 = 4, f8 = 8;
+  // Output: fields h, hu, hv, velocity (3); deck force, pressure, wetted area; four wall
+  // series; deck-edge copies (relative elevation, acceleration, effective gravity: 7 f64, one
+  // u8); body (12 f64) and budget/validity (about 10 f64) per time.
+  const double fields = nf * ncell * 6 * f4, deck = nt * ndeck * 3 * f4, walls = nt * nwall * 4 * f4;
+  const double edge = nt * np * (7 * f8 + 1), per_time = nt * 22 * f8;
+  RunSize r;
+  r.output_bytes = fields + deck + walls + edge + per_time + ncell * 8 * f8;
+  // Memory: the Recorder keeps the fields (3 f32) and the panel maxima (f64); the motion input
+  // holds 8 f64 per time and point (relative elevation, water velocity, relative velocity,
+  // interpolated forcing) and the write keeps 6 more (edge acceleration, effective gravity) and
+  // the largest f32 buffer (velocity field or a panel series); the solver about 40 f64 per
+  // padded cell.
+  const double rec = nf * ncell * 3 * f4 + nt * (ndeck + 2 * nwall) * f8 + nt * 20 * f8;
+  const double motion = nt * np * 14 * f8 + nt * 24 * f8;
+  const double wbuf = std::max(nf * ncell * 3 * f4, nt * std::max(ndeck, nwall) * f4);
+  const double solver = double(d.nx + 4) * double(d.ny + 4) * 40 * f8;
+  r.memory_bytes = rec + motion + wbuf + solver;
+  r.detail = fmt::format("{:.0f} times x {:.0f} deck cells, {:.0f} stored fields of {} x {} cells; output: fields "
+                         "{:.3g} GB, deck panel series {:.3g} GB, wall series {:.3g} GB, deck-edge copies {:.3g} GB; "
+                         "memory: recorded fields and maxima {:.3g} GB, motion input {:.3g} GB, write buffer {:.3g} GB",
+                         nt, ndeck, nf, d.nx, d.ny, fields / 1e9, deck / 1e9, walls / 1e9, edge / 1e9, rec / 1e9,
+                         motion / 1e9, wbuf / 1e9);
+  return r;
+}
+
+void check_run_size(const RunSize& r, double max_output_gb, double max_memory_gb, const std::string& what) {
+  const std::string hint = "coarsen the grid (--cells, --cell-size), store fewer fields (--field-every) or shorten the run";
+  if (max_output_gb > 0 && r.output_bytes > max_output_gb * 1e9)
+    throw BadInput("command line", "max-output-gb",
+                   fmt::format("an output of at most {:.4g} GB: {} would write about {:.3g} GB before compression ({}); "
+                               "raise --max-output-gb or {}",
+                               max_output_gb, what, r.output_bytes / 1e9, r.detail, hint));
+  if (max_memory_gb > 0 && r.memory_bytes > max_memory_gb * 1e9)
+    throw BadInput("command line", "max-memory-gb",
+                   fmt::format("a run in at most {:.4g} GB of memory: {} needs about {:.3g} GB ({}); raise "
+                               "--max-memory-gb or {}",
+                               max_memory_gb, what, r.memory_bytes / 1e9, r.detail, hint));
+}
+
 Recorder::Recorder(const Solver& s, int field_every, size_t n_time)
     : s_(s), every_(field_every < 1 ? 1 : field_every) {
   if (n_time == 0) return;

@@ -23,6 +23,13 @@ void add_options(CLI::App& app, CliOptions& o) {
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--max-depth", o.max_depth, "Shallow-water validity depth in m (default 1.4 cell sizes)")
       ->check(CLI::Range(0.0, 1e4));
+  app.add_option("--abort-depth", o.abort_depth,
+                 "Stop the run (exit 5) where the depth exceeds this, m (default: 10 x the larger of 1 m, the highest "
+                 "sea above the deck edge in motion.h5 and the tallest wall)")
+      ->check(CLI::Range(0.0, 1e6));
+  app.add_option("--abort-speed", o.abort_speed, "Stop the run (exit 5) where the water speed exceeds this, m/s")
+      ->check(CLI::Range(1e-3, 1e6))
+      ->capture_default_str();
   app.add_option("--max-substeps", o.max_substeps, "Sub-steps allowed per motion step before failing (CFL not met)")
       ->check(CLI::Range(1L, 100000000L));
   app.add_option("--threads", o.threads, "OpenMP threads (0: default); results do not depend on it")
@@ -31,6 +38,13 @@ void add_options(CLI::App& app, CliOptions& o) {
                  "Store h, hu, hv every N-th motion time (default: about every 0.5 s of simulated time, "
                  "N = round(0.5 s / mean motion step), at least 1)")
       ->check(CLI::Range(1, 1000000));
+  app.add_option("--max-output-gb", o.max_output_gb,
+                 "Refuse a run whose output would exceed this before compression, GB (0: no limit)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  app.add_option("--max-memory-gb", o.max_memory_gb, "Refuse a run estimated to need more memory, GB (0: no limit)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
   o.scenario_cmd = app.add_subcommand("scenario", "Run a validation scenario (data/validation/NAME.toml)");
   o.scenario_cmd->add_option("file", o.scenario, "Scenario file")->required();
   o.scenario_cmd->add_option("--out", o.out, "Output file (greenwater.deckflow schema)")->required();
@@ -38,6 +52,10 @@ void add_options(CLI::App& app, CliOptions& o) {
   o.scenario_cmd->add_option("--threads", o.threads, "OpenMP threads (0: default)")->check(CLI::Range(0, 1024));
   o.scenario_cmd->add_option("--field-every", o.field_every, "Store fields every N-th output time (default 1)")
       ->check(CLI::Range(1, 1000000));
+  o.scenario_cmd->add_option("--max-output-gb", o.max_output_gb, "Refuse a larger output (before compression), GB")
+      ->check(CLI::Range(0.0, 1e6));
+  o.scenario_cmd->add_option("--max-memory-gb", o.max_memory_gb, "Refuse a run needing more memory, GB")
+      ->check(CLI::Range(0.0, 1e6));
 }
 
 int run(const CliOptions& o, Provenance prov) {
@@ -50,6 +68,8 @@ int run(const CliOptions& o, Provenance prov) {
     ro.probes_csv = o.probes_csv;
     ro.threads = o.threads;
     ro.field_every = o.field_every > 0 ? o.field_every : 1;
+    ro.max_output_gb = o.max_output_gb;
+    ro.max_memory_gb = o.max_memory_gb;
     run_scenario(sc, ro, &prov);
     return 0;
   }
@@ -68,10 +88,14 @@ int run(const CliOptions& o, Provenance prov) {
   ro.params.h_min = o.min_depth;
   ro.params.h_valid_max = o.max_depth;
   ro.params.max_substeps = o.max_substeps;
+  ro.params.h_abort = o.abort_depth > 0 ? o.abort_depth : no_crest;
+  ro.params.u_abort = o.abort_speed;
   ro.params.threads = o.threads;
   ro.field_every = o.field_every;
   ro.out = o.out;
   ro.ship_name = ship.name;
+  ro.max_output_gb = o.max_output_gb;
+  ro.max_memory_gb = o.max_memory_gb;
   run_deck(ship.deck, o.motion, ro, prov);
   return 0;
 }

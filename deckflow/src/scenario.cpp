@@ -251,6 +251,8 @@ Scenario load_scenario(const fs::path& path) {
     p.max_substeps = nt->integer_or("max_substeps", 200000, 1, 100000000);
     p.gn_floor = nt->number_or("gn_floor_ms2", 0.05 * units::g, 1e-6, 100, "m/s^2");
     p.h_valid_max = nt->number_or("max_depth_m", inf, 0.0, inf, "m");
+    p.h_abort = nt->number_or("abort_depth_m", inf, 1e-6, inf, "m");
+    p.u_abort = nt->number_or("abort_speed_ms", p.u_abort, 1e-6, inf, "m/s");
   }
 
   // Output times
@@ -318,6 +320,12 @@ Scenario load_scenario(const fs::path& path) {
     }
   }
 
+  // A tank with no water and no way for water to come in would run to t_end_s dry, with every
+  // load zero: surely a mistake in the file.
+  if (!sc.at_rest && !any_inflow && std::all_of(sc.h0.begin(), sc.h0.end(), [](double h) { return h <= 0.0; }))
+    root.fail("initial", "water in the tank (initial.depth_m > 0, initial.columns, initial.level_m above the bed or an "
+                         "inflow side): the tank would stay dry");
+
   // Probes
   for (auto& t : root.tables("probes")) {
     DepthProbe pr;
@@ -341,6 +349,12 @@ Scenario load_scenario(const fs::path& path) {
     fp.panel = itp->second;
     sc.force_probes.push_back(fp);
   }
+  if (std::isinf(p.h_abort)) {
+    // Ten times the deepest water the set-up holds or lets in, or its walls (docs/deckflow.md).
+    double top = std::max({1.0, wall_h, in_h, sc.at_rest ? sc.level - *std::min_element(d.zb.begin(), d.zb.end()) : 0.0});
+    for (double h : sc.h0) top = std::max(top, h);
+    p.h_abort = 10.0 * top;
+  }
   file.check_unknown();
   sc.resolved = file.resolved();
   return sc;
@@ -349,6 +363,9 @@ Scenario load_scenario(const fs::path& path) {
 ScenarioResult run_scenario(const Scenario& sc, const RunOptions& opt, const Provenance* prov) {
   Params p = sc.params;
   if (opt.threads > 0) p.threads = opt.threads;
+  if (!opt.out.empty())
+    check_run_size(estimate_run(sc.domain, sc.times.size(), opt.field_every, 0), opt.max_output_gb, opt.max_memory_gb,
+                   "scenario " + sc.source.string());
   Solver s(sc.domain, p, *sc.gravity);
   s.set_time(sc.times.front());
   if (sc.at_rest) s.set_at_rest(sc.level);

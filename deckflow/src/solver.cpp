@@ -1230,7 +1230,10 @@ void Solver::advance_to(double T) {
       dtc = std::min(dtc, dt_cap);
       const double rem = T - t_;
       const double nsteps = std::ceil(rem / dtc * (1.0 - 1e-12));
-      if (!(nsteps < 1e12)) throw NumericalFailure(fmt::format("deckflow: time step collapsed at t = {} s", t_));
+      if (!(nsteps < 1e12)) {
+        check_state("the time step collapsed");
+        throw NumericalFailure(fmt::format("deckflow: time step collapsed at t = {} s (Courant rate {:.3g} 1/s)", t_, s1.rate));
+      }
       last = nsteps <= 1.0;
       dt = last ? rem : rem / nsteps;
       clear_spare(m);
@@ -1246,7 +1249,16 @@ void Solver::advance_to(double T) {
     m.h.swap(m.hs), m.hu.swap(m.hus), m.hv.swap(m.hvs);
     // The old state is zero outside the box (the box holds all its water): so is the spare.
     m.sr0 = m.r0, m.sr1 = m.r1, m.sc0 = m.c0, m.sc1 = m.c1;
-    if (!std::isfinite(s2.hsum)) throw NumericalFailure(fmt::format("deckflow: depth is not finite at t = {} s", t_));
+    // Cheap per-step guard; the cell scan runs only when it trips. A face speed above u_abort
+    // (rate * min(dx, dy) bounds the fastest |u| + c from below) or a NaN anywhere in the
+    // fluxes (it reaches h within a step) trips it.
+    if (!std::isfinite(s2.hsum) || !std::isfinite(s2.rate) || s2.hmax > p_.h_abort ||
+        s2.rate * std::min(d_.dx, d_.dy) > p_.u_abort) {
+      const double t_old = t_;
+      t_ = last ? T : t_ + dt;  // the state in the arrays is the end of this sub-step
+      check_state(!std::isfinite(s2.hsum) || !std::isfinite(s2.rate) ? "a value became non-finite" : "the flow ran away");
+      t_ = t_old;
+    }
     m.wj0 = m.ny, m.wj1 = -1, m.wi0 = m.nx, m.wi1 = -1;
     for (int j = m.r0; j <= m.r1; ++j)
       if (m.row_i1[size_t(j + 2)] >= 0) {
@@ -1278,6 +1290,37 @@ void Solver::advance_to(double T) {
   }
   for (size_t n = 0; n < deck_fmax_.size(); ++n) deck_fmax_[n] = m.fcell[m.pcell[n]];
   m.lap(m.timing.other);
+}
+
+void Solver::check_state(const char* what) const {
+  const Impl& m = *m_;
+  // The worst cell: the first non-finite one in row order, else the largest excess over the
+  // depth and speed bounds.
+  int bi = -1, bj = -1;
+  double worst = 1.0;
+  bool nonfinite = false;
+  for (int j = 0; j < m.ny && !nonfinite; ++j)
+    for (int i = 0; i < m.nx; ++i) {
+      const size_t k = m.P(i, j);
+      if (!(m.fl[k] > 0)) continue;
+      const double h = m.h[k], hu = m.hu[k], hv = m.hv[k];
+      if (!std::isfinite(h) || !std::isfinite(hu) || !std::isfinite(hv)) {
+        bi = i, bj = j, nonfinite = true;
+        break;
+      }
+      const double sp = h > p_.h_min ? std::hypot(hu, hv) / h : 0.0;
+      const double r = std::max(h / p_.h_abort, sp / p_.u_abort);
+      if (r > worst) worst = r, bi = i, bj = j;
+    }
+  if (bi < 0) return;
+  const size_t k = m.P(bi, bj);
+  const double h = m.h[k], u = h > p_.h_min ? m.hu[k] / h : 0.0, v = h > p_.h_min ? m.hv[k] / h : 0.0;
+  throw NumericalFailure(fmt::format(
+      "deckflow: {} at t = {:.6g} s: cell (i {}, j {}) at x = {:.3f} m, y = {:.3f} m holds h = {:.4g} m, u = {:.4g} m/s, "
+      "v = {:.4g} m/s (hu = {:.4g}, hv = {:.4g} m^2/s; bounds: depth {:.4g} m, speed {:.4g} m/s); hint: the forcing is "
+      "outside what water on a deck can do - check the motion (accelerations, a diverged motion run) or scenario "
+      "inputs; the bounds are --abort-depth / --abort-speed (numerics.abort_depth_m, abort_speed_ms); no output written",
+      what, t_, bi, bj, d_.xc(bi), d_.yc(bj), h, u, v, m.hu[k], m.hv[k], p_.h_abort, p_.u_abort));
 }
 
 void Solver::deck_forces_now(std::vector<double>& force) const {

@@ -21,6 +21,10 @@ std::shared_ptr<LinearCli> add_linear_command(CLI::App& app) {
   c->sub->add_option("--case", c->case_name, "case name, e.g. cg47_ss7_h150_u18")->required();
   c->sub->add_option("--rao", c->rao, "rao.h5 of the case's ship at the case's speed")->required();
   c->sub->add_option("--out", c->out, "motion.h5 to write")->required();
+  c->sub->add_option("--max-variance-above-band", c->max_variance_above_band,
+                     "refuse a sea with more than this fraction of its variance above the RAO table's highest frequency")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   c->sub->add_flag("--no-disturbance", c->no_disturbance,
                    "relative elevation from the incident wave only, even if rao.h5 has the deck-edge disturbance");
   return c;
@@ -107,6 +111,13 @@ int run_linear(const LinearCli& c, const Provenance& prov_in) {
   MotionRecord m = linear_motion(sea, rao, ship.deck.edge_points, o, &rep);
   m.ship = ship.name;
   m.rho = ship.rho;
+  if (rep.variance_above_band > c.max_variance_above_band)
+    throw BadInput(c.rao, "/omega",
+                   fmt::format("frequencies up to the sea's: {:.1f} % of its variance lies above the table's highest "
+                               "{:.4g} rad/s, where the ship does not move (at most {:.0f} %, --max-variance-above-band); "
+                               "recompute hydro.h5 and rao.h5 with a higher --omega-max",
+                               100 * rep.variance_above_band, rao.omega.empty() ? 0.0 : rao.omega.back(),
+                               100 * c.max_variance_above_band));
   if (rep.variance_above_band > 1e-3)
     spdlog::warn("{:.2f} % of the wave variance lies above the RAO table's frequencies and moves the ship not at all",
                  100 * rep.variance_above_band);

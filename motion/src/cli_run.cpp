@@ -182,7 +182,7 @@ struct RunArgs {
   double regular_a = -1, regular_omega = -1;
   std::string pressure = "extrapolation";
   bool linear = false, no_speed_keeper = false, no_autopilot = false, no_hull_lift = false, no_steady = false, no_disturbance = false;
-  double kernel_s = 40, roll_ratio = -1, ramp_s = -1, soft_spring_s = 0;
+  double kernel_s = 40, roll_ratio = -1, ramp_s = -1, soft_spring_s = 0, max_var_above = 0.5, max_memory_gb = 8;
   int fk_stations = 40, fk_girth = 10;
 };
 
@@ -219,6 +219,13 @@ void add_model_options(CLI::App* c, RunArgs& a) {
   c->add_option("--soft-spring-period-s", a.soft_spring_s, "soft surge/sway/yaw springs of this natural period (tests)");
   c->add_option("--fk-stations", a.fk_stations, "stations of the Froude-Krylov hull mesh")->capture_default_str();
   c->add_option("--fk-girth", a.fk_girth, "panels keel to waterline of the Froude-Krylov hull mesh")->capture_default_str();
+  c->add_option("--max-memory-gb", a.max_memory_gb, "refuse a run estimated to need more memory, GB (0: no limit)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  c->add_option("--max-variance-above-band", a.max_var_above,
+                "refuse a sea with more than this fraction of its variance above hydro.h5's highest frequency")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
 }
 
 void apply_model_options(const RunArgs& a, TdOptions& o, ShipModelOptions& so) {
@@ -226,6 +233,7 @@ void apply_model_options(const RunArgs& a, TdOptions& o, ShipModelOptions& so) {
   o.nonlinear = !a.linear;
   o.kernel.duration_s = a.kernel_s;
   o.soft_spring_period_s = a.soft_spring_s;
+  o.max_variance_above_band = a.max_var_above;
   so.fk_stations = a.fk_stations;
   so.fk_girth_below = a.fk_girth;
   so.fk_girth_above = std::max(2, a.fk_girth / 2);
@@ -241,6 +249,20 @@ std::string echo_options(const RunArgs& a, const TdOptions& o) {
       "hull_lift = {}\nsteady = {}\ndisturbance = {}\nfk_stations = {}\nfk_girth = {}\n",
       a.pressure, o.nonlinear, a.kernel_s, o.dt_s, o.duration_s, o.ramp_s, !a.no_autopilot, !a.no_hull_lift,
       !a.no_steady, o.disturbance, a.fk_stations, a.fk_girth);
+}
+
+// Refuses up front a run whose record would not fit --max-memory-gb: per time step the motion
+// record (8 x 3 body values, relative elevation and water velocity at each deck-edge point, the
+// radiated part convolved after the run: as many again) and the integrator's history (3 x 6).
+void check_memory(const RunArgs& a, const TdInput& in, const TdOptions& o) {
+  const double steps = std::floor(o.duration_s / o.dt_s + 1e-9) + 1, np = double(in.edge.size());
+  const double bytes = steps * (24 + 18 + 1 + 2 * 4 * np) * 8.0 + double(in.hull.vertices.size()) * 64.0;
+  spdlog::debug("motion run: {:.0f} time steps, estimated memory {:.3g} GB", steps, bytes / 1e9);
+  if (a.max_memory_gb > 0 && bytes > a.max_memory_gb * 1e9)
+    throw BadInput("command line", "max-memory-gb",
+                   fmt::format("a run in at most {:.4g} GB of memory: {:.0f} steps of {} s with {:.0f} deck-edge points "
+                               "need about {:.3g} GB; raise --max-memory-gb, shorten --duration-s or lengthen --dt-s",
+                               a.max_memory_gb, steps, o.dt_s, np, bytes / 1e9));
 }
 
 int run_motion(const RunArgs& a, const Provenance& prov_in) {
@@ -325,6 +347,7 @@ int run_motion(const RunArgs& a, const Provenance& prov_in) {
   o.ramp_s = a.ramp_s >= 0 ? a.ramp_s : 0.0;
   o.disturbance = !a.no_disturbance;
   if (a.no_speed_keeper) o.speed_keeper = false;
+  check_memory(a, in, o);
   TdResult r = simulate(in, o);
   if (r.kernel_check > 0.1)
     spdlog::warn("radiation kernel: A(w) rebuilt from B(w) departs from hydro.h5's A(w) by {:.1f} % of max A_ii",

@@ -208,6 +208,12 @@ class Model {
   // controls
   double k_surge_p_ = 0, k_surge_i_ = 0, soft_[3] = {0, 0, 0};
   Autopilot ap_;
+  // Empty while the state is one a floating ship can be in; else what is not (the first DOF
+  // beyond its bound, or the first non-finite entry). Bounds: translations one ship length,
+  // heave the hull's height plus the sea's largest possible elevation (the sum of its
+  // amplitudes) from the mean position, roll 80 deg, pitch 45 deg, yaw 180 deg.
+  std::string runaway(const Eigen::VectorXd& y) const;
+  double heave_bound_ = 0;
   double ramp(double t) const {
     if (!(o_.ramp_s > 0) || t >= o_.ramp_s) return 1.0;
     return 0.5 * (1 - std::cos(M_PI * t / o_.ramp_s));
@@ -247,6 +253,25 @@ Model::Model(const TdInput& in, const TdOptions& o)
   find_equilibrium();
 }
 
+std::string Model::runaway(const Eigen::VectorXd& y) const {
+  static const char* name[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  for (int k = 0; k < int(y.size()); ++k)
+    if (!std::isfinite(y[k]))
+      return k < 12 ? fmt::format("{} {} is not finite", name[k % 6], k < 6 ? "displacement" : "velocity")
+                    : fmt::format("state entry {} is not finite", k);
+  const double L = std::max(in_.length_m, 1.0);
+  const Vec6 q = y.segment<6>(kQ);
+  const double lim[6] = {L, L, heave_bound_, 1.4, 0.8, M_PI};
+  const double val[6] = {q[0], q[1], q[2] - q_ref_[2], q[3], q[4], q[5]};
+  for (int k = 0; k < 6; ++k)
+    if (std::abs(val[k]) > lim[k])
+      return k < 3 ? fmt::format("{} {:.4g} m{} beyond {:.4g} m", name[k], val[k], k == 2 ? " from the mean position" : "",
+                                 lim[k])
+                   : fmt::format("{} {:.4g} deg beyond {:.4g} deg", name[k], units::rad_to_deg(val[k]),
+                                 units::rad_to_deg(lim[k]));
+  return "";
+}
+
 void Model::build_waves() {
   const double wlo = h_.omega.front(), whi = h_.omega.back(), tol = 1e-9 * whi;
   double var = 0, var_out = 0;
@@ -279,6 +304,21 @@ void Model::build_waves() {
   if (o_.nonlinear && !h_.has_fk)
     throw BadFile(h_.path.string(), "no /froude_krylov_re: the nonlinear model needs the Froude-Krylov part to separate "
                                     "the diffraction force", "make -f Makefile.pipeline hydro");
+  {
+    double sum_a = 0, zmin = 0, zmax = 0;
+    for (const auto& c : in_.waves) sum_a += std::abs(c.amplitude);
+    for (size_t n = 0; n < in_.hull.vertices.size(); ++n) {
+      const double z = in_.hull.vertices[n].z();
+      zmin = n ? std::min(zmin, z) : z, zmax = n ? std::max(zmax, z) : z;
+    }
+    heave_bound_ = (in_.hull.vertices.empty() ? std::max(in_.length_m, 1.0) : zmax - zmin) + sum_a;
+  }
+  if (var > 0 && var_out / var > o_.max_variance_above_band)
+    throw BadInput(h_.path.string(), "/omega",
+                   fmt::format("frequencies up to the sea's: {:.1f} % of its variance lies above the table's highest "
+                               "{:.4g} rad/s, where the ship does not move (at most {:.0f} %, --max-variance-above-band); "
+                               "recompute hydro.h5 with a higher --omega-max",
+                               100 * var_out / var, whi, 100 * o_.max_variance_above_band));
   ship_.finish();
   all_.finish();
   ramped_ = ship_;
@@ -751,7 +791,6 @@ TdResult Model::run() {
   hd_.assign(nt, Vec6::Zero());
   hv_.assign(nt, Vec6::Zero());
   hX_.assign(nt, Vec6::Zero());
-  const double L = std::max(in_.length_m, 1.0);
   auto last_report = wall0;
   for (size_t n = 0;; ++n) {
     const double t = static_cast<double>(n) * dt_;
@@ -773,16 +812,17 @@ TdResult Model::run() {
     Eigen::VectorXd k3 = derivative(t + 0.5 * dt_, 1, y + 0.5 * dt_ * k2, true);
     Eigen::VectorXd k4 = derivative(t + dt_, 2, y + dt_ * k3, false);
     y += dt_ / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
-    const Vec6 q = y.segment<6>(kQ);
-    bool bad = !y.allFinite();
-    for (int k = 0; k < 3; ++k) bad = bad || std::abs(q[k]) > L;
-    bad = bad || std::abs(q[3]) > 1.4 || std::abs(q[4]) > 0.8 || std::abs(q[5]) > M_PI;
-    if (bad)
+    const std::string why = runaway(y);
+    if (!why.empty()) {
+      const Vec6 q = y.segment<6>(kQ), v = y.segment<6>(kV);
       throw NumericalFailure(fmt::format(
-          "motion run: the integration became unstable at t = {:.2f} s (surge {:.3g} m, sway {:.3g} m, heave {:.3g} m, "
-          "roll {:.3g} deg, pitch {:.3g} deg, yaw {:.3g} deg); try a smaller --dt-s (now {} s) or check the inputs; "
-          "no output written",
-          t + dt_, q[0], q[1], q[2], units::rad_to_deg(q[3]), units::rad_to_deg(q[4]), units::rad_to_deg(q[5]), dt_));
+          "motion run: the integration became unstable at t = {:.2f} s: {} (surge {:.3g} m, sway {:.3g} m, heave {:.3g} m, "
+          "roll {:.3g} deg, pitch {:.3g} deg, yaw {:.3g} deg; heave velocity {:.3g} m/s, roll rate {:.3g} deg/s, pitch "
+          "rate {:.3g} deg/s); hint: try a smaller --dt-s (now {} s) or check the inputs (a sea far outside the ship's "
+          "band, a hull mesh that does not float); no output written",
+          t + dt_, why, q[0], q[1], q[2], units::rad_to_deg(q[3]), units::rad_to_deg(q[4]), units::rad_to_deg(q[5]), v[2],
+          units::rad_to_deg(v[3]), units::rad_to_deg(v[4]), dt_));
+    }
     if (o_.progress) {
       auto now = std::chrono::steady_clock::now();
       if (std::chrono::duration<double>(now - last_report).count() > 2.0 || n + 1 == n_steps_) {

@@ -49,7 +49,10 @@ struct Wave {
 // Writes motion.h5 for heave z = -z_a cos(we t + k 40), pitch theta = th_a cos(we t + k 60): the
 // bow pitches down and the fore body heaves down as a crest passes (relative motion ~8.5 m at
 // the stem against 7.5 m freeboard).
-inline fs::path write_motion(const std::string& name, const gw::DeckModel& deck, double t_end, bool with_edge = true) {
+// accel_scale multiplies the recorded heave acceleration only (a motion file no ship could
+// produce, as from a diverged motion run).
+inline fs::path write_motion(const std::string& name, const gw::DeckModel& deck, double t_end, bool with_edge = true,
+                             double accel_scale = 1.0) {
   const Wave W;
   const double za = 1.5, tha = 0.05, we = W.we(), ph = W.k() * 40.0, pp = W.k() * 60.0;
   std::vector<double> t;
@@ -76,7 +79,7 @@ inline fs::path write_motion(const std::string& name, const gw::DeckModel& deck,
     const double z = -za * std::cos(we * t[k] + ph), zd = za * we * std::sin(we * t[k] + ph), zdd = -we * we * z;
     const double th = tha * std::cos(we * t[k] + pp), thd = -tha * we * std::sin(we * t[k] + pp),
                  thdd = -we * we * th;
-    pos[3 * k + 2] = z, vel[3 * k + 2] = zd, acc[3 * k + 2] = zdd;
+    pos[3 * k + 2] = z, vel[3 * k + 2] = zd, acc[3 * k + 2] = accel_scale * zdd;
     eul[3 * k + 1] = th, eur[3 * k + 1] = thd, eua[3 * k + 1] = thdd;
     for (size_t p = 0; p < np; ++p) {
       const Eigen::Vector3d& r = pts[p];

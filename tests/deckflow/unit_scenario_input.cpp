@@ -63,6 +63,19 @@ TEST(ScenarioInput, BadValues) {
             std::string::npos);
   EXPECT_NE(error_of(dftest::variant("lake_at_rest", "dry", {{"level_m = 0.8", "level_m = -5.0"}})).find("initial.level_m"),
             std::string::npos);
+  // A block whose top would lie below the bed it stands on (issue 13): a height > 0 is required.
+  EXPECT_NE(error_of(dftest::variant("bed_block", "sunk", {{"height_m = 0.3", "height_m = -0.3"}})).find("blocks[0].height_m"),
+            std::string::npos);
+  // A bed slope that puts the still water below the whole bed, and a tank with no water and no
+  // inflow: dry by construction.
+  const std::string tank = "[tank]\nlength_m = 10.0\nwidth_m = 1.0\ncells_x = 10\ncells_y = 1\nbed_slope_x = 0.2\n"
+                           "[output]\nt_end_s = 1.0\ndt_s = 0.5\n";
+  const std::string sloped = error_of(dftest::write_file("sloped_dry.toml", tank + "[initial]\nlevel_m = 0.05\n"));
+  EXPECT_NE(sloped.find("initial.level_m"), std::string::npos) << sloped;
+  EXPECT_NE(sloped.find("start dry"), std::string::npos) << sloped;
+  const std::string empty = error_of(dftest::write_file("empty_tank.toml", tank));
+  EXPECT_NE(empty.find("initial"), std::string::npos) << empty;
+  EXPECT_NE(empty.find("stay dry"), std::string::npos) << empty;
 }
 
 TEST(ScenarioInput, CommandLineExitCodesAndNoPartialOutput) {

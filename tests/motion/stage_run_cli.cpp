@@ -160,3 +160,51 @@ TEST(MotionRunCli, UnstableTimeStepStopsWithNoOutput) {
   EXPECT_NE(r.err.find("unstable at t ="), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
+
+// A sea far outside hydro.h5's band (a wave above its highest frequency, where the body does
+// not move) is refused with a hint (issue 12), not run as a calm sea.
+TEST(MotionRunCli, WaveAboveTheTableIsRefused) {
+  fs::path out = dir() / "above.h5";
+  fs::remove(out);
+  auto r = run("run --hydro " + hemi_hydro().string() + " --hull-mesh " + capped_mesh().string() +
+                   " --regular-wave-m 0.1 --omega 8 --duration-s 5 --dt-s 0.05 --out " + out.string(),
+               "above");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("/omega"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("100.0 % of its variance"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--omega-max"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// motion run (not only decay) with a time step far beyond the body's stability limit: stops
+// with the simulated time, the DOF beyond its bound, the state and a hint; exit 5; no output.
+TEST(MotionRunCli, DivergingRunStopsWithTheStateAndNoOutput) {
+  fs::path out = dir() / "diverge.h5";
+  fs::remove(out);
+  auto r = run("run --hydro " + hemi_hydro().string() + " --hull-mesh " + capped_mesh().string() +
+                   " --regular-wave-m 0.1 --omega 2 --duration-s 300 --dt-s 1.5 --linear --out " + out.string(),
+               "diverge");
+  EXPECT_EQ(r.code, 5) << r.err;
+  EXPECT_NE(r.err.find("unstable at t = "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("beyond"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("hint: try a smaller --dt-s"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out.string() + ".tmp"));
+}
+
+// Resources (issue 12): a run whose record would not fit the memory limit is refused before it
+// starts, with the estimate; exit 3, no output.
+TEST(MotionRunCli, RunTooLargeForTheMemoryLimitIsRefused) {
+  fs::path out = dir() / "huge.h5";
+  fs::remove(out);
+  auto r = run("run --hydro " + hemi_hydro().string() + " --hull-mesh " + capped_mesh().string() +
+                   " --regular-wave-m 0.1 --omega 2 --duration-s 1000000 --dt-s 0.01 --out " + out.string(),
+               "huge");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("max-memory-gb"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("need about 34.4 GB"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}

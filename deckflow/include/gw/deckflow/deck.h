@@ -70,13 +70,14 @@ Domain build_deck_domain(const DeckModel& deck, const MotionInput& motion, const
 
 struct DeckRunOptions {
   DeckGridOptions grid;
-  Params params;  // h_valid_max <= 0 or inf: 1.4 cell sizes (docs/deckflow.md)
+  Params params;  // h_valid_max <= 0 or inf: 1.4 cell sizes; h_abort inf: from the motion (docs/deckflow.md)
   // Store h, hu, hv every field_every-th motion time; 0: every round(field_interval_s / mean
   // motion step) motion times (at least 1), about 0.5 s of simulated time.
   int field_every = 0;
   double field_interval_s = 0.5;
   std::filesystem::path out;
   std::string ship_name;
+  double max_output_gb = 0, max_memory_gb = 0;  // <= 0: no limit (the CLI's defaults: 4 and 8 GB)
 };
 
 struct DeckRunResult {

@@ -21,6 +21,19 @@ std::vector<double> deck_node_xyz(const Domain& d);
 // vector and the static bed and mask (docs/deckflow.md, "Viewing in ParaView").
 void write_xdmf(const std::filesystem::path& h5, const Domain& d, const std::vector<double>& field_times);
 
+// Up-front size of a run (docs/deckflow.md, "Output size and memory"): the output file before
+// compression (an upper bound: deflate shrinks the mostly dry fields and series) and the peak
+// memory of the solver, the Recorder's buffers, the motion input and the write buffer.
+struct RunSize {
+  double output_bytes = 0, memory_bytes = 0;
+  std::string detail;  // the main parts, for the message
+};
+RunSize estimate_run(const Domain& d, size_t n_time, int field_every, size_t n_edge_points);
+
+// Refuses (BadInput naming the option, exit 3) a run whose estimate exceeds max_output_gb or
+// max_memory_gb (<= 0: no limit), before any time step is computed.
+void check_run_size(const RunSize& r, double max_output_gb, double max_memory_gb, const std::string& what);
+
 class Recorder {
  public:
   // n_time: how many times record() will be called (0 if unknown). Every per-time buffer is

@@ -15,6 +15,8 @@ struct CliOptions {
   std::string ship, motion;               // deckflow --ship SHIP.toml --motion motion.h5 --out deckflow.h5
   int threads = 0, field_every = 0, target_cells = 3000, order = 2;
   double cell_size = 0, cfl = 0.45, min_depth = 1e-4, max_depth = 0;
+  double abort_depth = 0, abort_speed = 100;
+  double max_output_gb = 4, max_memory_gb = 8;  // refuse larger runs up front (0: no limit)  // 0: ship default (docs/deckflow.md, "Numerical faults")
   long max_substeps = 200000;
 };
 

@@ -69,6 +69,7 @@ struct RunOptions {
   std::filesystem::path probes_csv;  // empty: none
   int field_every = 1;               // store fields every N-th output time
   int threads = 0;
+  double max_output_gb = 0, max_memory_gb = 0;  // <= 0: no limit (the CLI's defaults: 4 and 8 GB)
 };
 
 ScenarioResult run_scenario(const Scenario& sc, const RunOptions& opt, const Provenance* prov = nullptr);

@@ -100,6 +100,11 @@ struct Params {
   double gn_floor = 0.05 * 9.81;  // m/s^2: g_n is clamped to at least this in the flux (g_n <= 0 flagged)
   double h_valid_max = no_crest;  // m: deeper water flags the shallow-water assumption as violated
   long max_substeps = 200000;     // per advance_to() call; more -> NumericalFailure (CFL not met)
+  // A state no deck flow can reach stops the run (NumericalFailure naming the time, the cell and
+  // its values): a non-finite value, a depth above h_abort or a speed above u_abort. Ship runs
+  // set h_abort from the motion (docs/deckflow.md, "Numerical faults"); inf: no depth bound.
+  double h_abort = no_crest;      // m
+  double u_abort = 100.0;         // m/s
   bool drain_film = true;         // remove a film < h_min when nothing else is on deck (booked in film())
   int threads = 0;                // 0: OpenMP default
   // A stage runs on more than one thread only with at least this many active-box cells per
@@ -211,6 +216,10 @@ class Solver {
   std::vector<double> deck_fmax_, wall_fmax_, wall_wet_;
   IntervalStats stats_;
   void loads_update(int r0, int r1, int c0, int c1, bool deck);  // over the cells of that box
+  // Throws NumericalFailure when a cell of the active box holds a non-finite value or exceeds
+  // h_abort / u_abort, naming the time, the cell (i, j, x, y) and its h, u, v; `what` says what
+  // tripped the check. Returns when no cell does.
+  void check_state(const char* what) const;
   void loads_deck(int r0, int r1, int c0, int c1);
 };
 

@@ -17,6 +17,8 @@ struct LinearCli {
   std::string rao;
   std::string out;
   bool no_disturbance = false;
+  // More of the sea's variance above the RAO table's highest frequency is refused (BadInput).
+  double max_variance_above_band = 0.5;
 };
 
 std::shared_ptr<LinearCli> add_linear_command(CLI::App& app);

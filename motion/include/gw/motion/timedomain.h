@@ -96,6 +96,9 @@ struct TdOptions {
   std::vector<double> steady_wave;  // per deck-edge point, added to the relative elevation (empty: none)
   bool progress = false;
   bool exact_stages = false;  // sum the waves at every RK stage (no first-order continuation)
+  // A sea with more of its variance above hydro.h5's highest frequency is refused (BadInput):
+  // those components move the ship not at all, so the motions would miss most of the sea.
+  double max_variance_above_band = 0.5;
 };
 
 struct TdInput {
