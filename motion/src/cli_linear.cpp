@@ -111,13 +111,7 @@ int run_linear(const LinearCli& c, const Provenance& prov_in) {
   MotionRecord m = linear_motion(sea, rao, ship.deck.edge_points, o, &rep);
   m.ship = ship.name;
   m.rho = ship.rho;
-  if (rep.variance_above_band > c.max_variance_above_band)
-    throw BadInput(c.rao, "/omega",
-                   fmt::format("frequencies up to the sea's: {:.1f} % of its variance lies above the table's highest "
-                               "{:.4g} rad/s, where the ship does not move (at most {:.0f} %, --max-variance-above-band); "
-                               "recompute hydro.h5 and rao.h5 with a higher --omega-max",
-                               100 * rep.variance_above_band, rao.omega.empty() ? 0.0 : rao.omega.back(),
-                               100 * c.max_variance_above_band));
+  check_band(rep, c.max_variance_above_band, c.rao, rao.omega.empty() ? 0.0 : rao.omega.back());
   if (rep.variance_above_band > 1e-3)
     spdlog::warn("{:.2f} % of the wave variance lies above the RAO table's frequencies and moves the ship not at all",
                  100 * rep.variance_above_band);

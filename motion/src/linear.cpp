@@ -1,5 +1,7 @@
 #include "gw/motion/linear.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 
@@ -163,6 +165,15 @@ MotionRecord linear_motion(const sea::Sea& sea, const RaoTable& t, const std::ve
     report->disturbance_included = dist;
   }
   return m;
+}
+
+void check_band(const LinearReport& r, double max_fraction, const std::string& rao_path, double omega_top) {
+  if (r.variance_above_band > max_fraction)
+    throw BadInput(rao_path, "/omega",
+                   fmt::format("frequencies up to the sea's: {:.1f} % of its variance lies above the table's highest "
+                               "{:.4g} rad/s, where the ship does not move (at most {:.0f} %, --max-variance-above-band); "
+                               "recompute hydro.h5 and rao.h5 with a higher --omega-max",
+                               100 * r.variance_above_band, omega_top, 100 * max_fraction));
 }
 
 }  // namespace gw::motion

@@ -122,3 +122,33 @@ TEST(LinearMotion, RaoMustCoverTheLowEndOfTheBand) {
   o.duration_s = 10;
   EXPECT_THROW(gw::motion::linear_motion(sea, t, edge_points(), o), gw::BadInput);
 }
+
+// A table that ends below the sea's peak (0.40 against 0.52 rad/s): the report counts the
+// variance above it (Bretschneider: 1 - exp(-1.25 (w_p / w)^4) = 97 % above 0.4 rad/s for
+// Tp = 12 s, within the sampling of 60 components) and the sea is refused (issue 12), while
+// the full table passes.
+TEST(LinearMotion, SeaMostlyAboveTheTableIsRefused) {
+  const double beta = M_PI;
+  gw::sea::Sea sea(sea_params(beta));
+  auto t = table(beta, [](double) { return std::array<cplx, 6>{}; });
+  gw::motion::LinearOptions o;
+  o.duration_s = 10;
+  gw::motion::LinearReport full;
+  gw::motion::linear_motion(sea, t, edge_points(), o, &full);
+  EXPECT_LT(full.variance_above_band, 0.01);
+  EXPECT_NO_THROW(gw::motion::check_band(full, 0.5, "rao.h5", t.omega.back()));
+  t.omega.resize(36);  // 0.05 ... 0.40 rad/s
+  t.rao.resize(36 * 6);
+  gw::motion::LinearReport cut;
+  gw::motion::linear_motion(sea, t, edge_points(), o, &cut);
+  const double expected = 1 - std::exp(-1.25 * std::pow(2 * M_PI / 12.0 / 0.40, 4));
+  EXPECT_NEAR(cut.variance_above_band, expected, 0.03);
+  try {
+    gw::motion::check_band(cut, 0.5, "rao.h5", t.omega.back());
+    ADD_FAILURE() << "no error";
+  } catch (const gw::BadInput& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("rao.h5: /omega"), std::string::npos) << m;
+    EXPECT_NE(m.find("--omega-max"), std::string::npos) << m;
+  }
+}

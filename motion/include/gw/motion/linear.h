@@ -4,6 +4,7 @@
 // reproduce in small waves, and what `motion linear` writes as motion.h5 so that relmotion,
 // deckflow and loads can run on linear motions. Method and limits: docs/motion-linear.md.
 #pragma once
+#include <string>
 #include <complex>
 #include <vector>
 
@@ -43,6 +44,11 @@ struct LinearReport {
   double variance_above_band = 0;  // fraction of the sea's variance at frequencies with NaN RAO (set to 0)
   bool disturbance_included = false;
 };
+
+// Refuses (BadInput naming rao_path's /omega, with the hint to recompute with a higher
+// --omega-max) a sea with more than max_fraction of its variance above the RAO table, where
+// linear_motion gives the ship no response: the motions would miss most of the sea.
+void check_band(const LinearReport& r, double max_fraction, const std::string& rao_path, double omega_top);
 
 // RAO interpolated linearly (real and imaginary parts) in omega; NaN outside the table.
 std::array<cplx, 6> interpolate_rao(const RaoTable& t, double omega);
