@@ -222,12 +222,15 @@ void Recorder::write(h5::Writer& w, const std::string& case_name,
   std::vector<float> buf(fh_.size() * 3);
   {
     // Velocity relative to the deck (u, v, 0) for viewers: hu/h, hv/h, 0 where no momentum is
-    // carried (h <= h_min); the third component makes it a 3-vector ParaView can glyph.
+    // carried (h <= h_min); the third component makes it a 3-vector ParaView can glyph. Below
+    // 1 um/s it is round-off of a discharge that should be zero (hv ~ 1e-19 in a channel), which
+    // is incompressible noise: written as 0 (the bed-block file's velocity 4.1 MB -> 0.95 MB).
     const double hmin = s_.params().h_min;
+    auto vel = [](double x) { return std::abs(x) < 1e-6 ? 0.0f : float(x); };
     for (size_t c = 0; c < fh_.size(); ++c) {
       const bool moving = double(fh_[c]) > hmin;
-      buf[3 * c] = moving ? float(double(fhu_[c]) / double(fh_[c])) : 0.0f;
-      buf[3 * c + 1] = moving ? float(double(fhv_[c]) / double(fh_[c])) : 0.0f;
+      buf[3 * c] = moving ? vel(double(fhu_[c]) / double(fh_[c])) : 0.0f;
+      buf[3 * c + 1] = moving ? vel(double(fhv_[c]) / double(fh_[c])) : 0.0f;
       buf[3 * c + 2] = 0.0f;
     }
     w.write("/fields/velocity", buf.data(), {nf, ny, nx, 3}, true);

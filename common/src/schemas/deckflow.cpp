@@ -46,7 +46,7 @@ FileSchema deckflow_schema() {
       {"/fields/hv", "f32", "[n_field, ny, nx]", "m^2/s", "deck", "y-discharge per metre, velocity relative to the deck"},
       {"/fields/velocity", "f32", "[n_field, ny, nx, 3]", "m/s", "deck",
        "velocity relative to the deck (u, v, 0) = (hu/h, hv/h, 0) from the stored f32 fields, 0 where h <= h_min "
-       "(no momentum); for viewers (the XDMF sidecar's vector). Written since 17 Dec 2026 (older version-2 files "
+       "(no momentum) and components below 1e-6 m/s written as 0 (round-off); for viewers (the XDMF sidecar's vector). Written since 17 Dec 2026 (older version-2 files "
        "lack it)",
        true},
       {"/fields/time", "f64", "[n_field]", "s", "none",
