@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -86,6 +87,8 @@ TEST(Resources, DeckRunRefusedOrWithinTheEstimate) {
   const Domain d = build_deck_domain(deck, mi, o.grid);
   const RunSize rs = estimate_run(d, mi.n_time(), 5, mi.n_point());
   const double file = double(fs::file_size(out));
+  std::printf("file %.0f bytes, estimate %.0f bytes (output), %.0f bytes (memory): %s\n", file, rs.output_bytes,
+              rs.memory_bytes, rs.detail.c_str());
   EXPECT_LE(file, rs.output_bytes) << rs.detail;
   EXPECT_GT(file, 0.05 * rs.output_bytes) << rs.detail;  // a bound, not a wild one
 }
