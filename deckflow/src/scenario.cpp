@@ -251,6 +251,8 @@ Scenario load_scenario(const fs::path& path) {
     p.max_substeps = nt->integer_or("max_substeps", 200000, 1, 100000000);
     p.gn_floor = nt->number_or("gn_floor_ms2", 0.05 * units::g, 1e-6, 100, "m/s^2");
     p.h_valid_max = nt->number_or("max_depth_m", inf, 0.0, inf, "m");
+    p.h_abort = nt->number_or("abort_depth_m", inf, 1e-6, inf, "m");
+    p.u_abort = nt->number_or("abort_speed_ms", p.u_abort, 1e-6, inf, "m/s");
   }
 
   // Output times
@@ -318,6 +320,12 @@ Scenario load_scenario(const fs::path& path) {
     }
   }
 
+  // A tank with no water and no way for water to come in would run to t_end_s dry, with every
+  // load zero: surely a mistake in the file.
+  if (!sc.at_rest && !any_inflow && std::all_of(sc.h0.begin(), sc.h0.end(), [](double h) { return h <= 0.0; }))
+    root.fail("initial", "water in the tank (initial.depth_m > 0, initial.columns, initial.level_m above the bed or an "
+                         "inflow side): the tank would stay dry");
+
   // Probes
   for (auto& t : root.tables("probes")) {
     DepthProbe pr;
@@ -341,51 +349,23 @@ Scenario load_scenario(const fs::path& path) {
     fp.panel = itp->second;
     sc.force_probes.push_back(fp);
   }
+  if (std::isinf(p.h_abort)) {
+    // Ten times the deepest water the set-up holds or lets in, or its walls (docs/deckflow.md).
+    double top = std::max({1.0, wall_h, in_h, sc.at_rest ? sc.level - *std::min_element(d.zb.begin(), d.zb.end()) : 0.0});
+    for (double h : sc.h0) top = std::max(top, h);
+    p.h_abort = 10.0 * top;
+  }
   file.check_unknown();
   sc.resolved = file.resolved();
   return sc;
 }
 
-void write_xdmf(const fs::path& h5, int nx, int ny, double x0, double y0, double dx, double dy,
-                const std::vector<double>& times) {
-  fs::path x = h5;
-  x.replace_extension(".xdmf");
-  fs::path tmp = x.string() + ".tmp";
-  {
-    std::ofstream o(tmp);
-    if (!o) throw IoError(tmp.string(), "cannot write");
-    const std::string f = h5.filename().string();
-    o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
-      << "<Grid Name=\"deckflow\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (size_t k = 0; k < times.size(); ++k) {
-      o << fmt::format("<Grid Name=\"t{}\" GridType=\"Uniform\">\n<Time Value=\"{:.17g}\"/>\n", k, times[k])
-        << fmt::format("<Topology TopologyType=\"2DCoRectMesh\" Dimensions=\"{} {}\"/>\n", ny + 1, nx + 1)
-        << "<Geometry GeometryType=\"ORIGIN_DXDY\">\n"
-        << fmt::format("<DataItem Dimensions=\"2\" Format=\"XML\">{:.17g} {:.17g}</DataItem>\n", y0, x0)
-        << fmt::format("<DataItem Dimensions=\"2\" Format=\"XML\">{:.17g} {:.17g}</DataItem>\n", dy, dx)
-        << "</Geometry>\n";
-      for (const char* a : {"h", "hu", "hv"}) {
-        o << fmt::format("<Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Cell\">\n", a)
-          << fmt::format("<DataItem ItemType=\"HyperSlab\" Dimensions=\"{} {}\" Type=\"HyperSlab\">\n", ny, nx)
-          << fmt::format("<DataItem Dimensions=\"3 3\" Format=\"XML\">{} 0 0 1 1 1 1 {} {}</DataItem>\n", k, ny, nx)
-          << fmt::format("<DataItem Dimensions=\"{} {} {}\" NumberType=\"Float\" Precision=\"4\" "
-                         "Format=\"HDF\">{}:/fields/{}</DataItem>\n",
-                         times.size(), ny, nx, f, a)
-          << "</DataItem>\n</Attribute>\n";
-      }
-      o << "</Grid>\n";
-    }
-    o << "</Grid>\n</Domain>\n</Xdmf>\n";
-    if (!o) throw IoError(tmp.string(), "write failed");
-  }
-  std::error_code ec;
-  fs::rename(tmp, x, ec);
-  if (ec) throw IoError(x.string(), "cannot rename from " + tmp.string());
-}
-
 ScenarioResult run_scenario(const Scenario& sc, const RunOptions& opt, const Provenance* prov) {
   Params p = sc.params;
   if (opt.threads > 0) p.threads = opt.threads;
+  if (!opt.out.empty())
+    check_run_size(estimate_run(sc.domain, sc.times.size(), opt.field_every, 0), opt.max_output_gb, opt.max_memory_gb,
+                   "scenario " + sc.source.string());
   Solver s(sc.domain, p, *sc.gravity);
   s.set_time(sc.times.front());
   if (sc.at_rest) s.set_at_rest(sc.level);
@@ -448,8 +428,7 @@ ScenarioResult run_scenario(const Scenario& sc, const RunOptions& opt, const Pro
       w.write("/probes/force", fv.data(), {r.t.size(), sc.force_probes.size()});
     }
     w.commit();
-    const Domain& d = sc.domain;
-    write_xdmf(opt.out, d.nx, d.ny, d.x0, d.y0, d.dx, d.dy, rec.field_times());
+    write_xdmf(opt.out, sc.domain, rec.field_times());
   }
   if (!opt.probes_csv.empty()) {
     fs::path tmp = opt.probes_csv.string() + ".tmp";

@@ -21,6 +21,10 @@ std::shared_ptr<LinearCli> add_linear_command(CLI::App& app) {
   c->sub->add_option("--case", c->case_name, "case name, e.g. cg47_ss7_h150_u18")->required();
   c->sub->add_option("--rao", c->rao, "rao.h5 of the case's ship at the case's speed")->required();
   c->sub->add_option("--out", c->out, "motion.h5 to write")->required();
+  c->sub->add_option("--max-variance-above-band", c->max_variance_above_band,
+                     "refuse a sea with more than this fraction of its variance above the RAO table's highest frequency")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   c->sub->add_flag("--no-disturbance", c->no_disturbance,
                    "relative elevation from the incident wave only, even if rao.h5 has the deck-edge disturbance");
   return c;
@@ -108,6 +112,7 @@ int run_linear(const LinearCli& c, const Provenance& prov_in) {
   MotionRecord m = linear_motion(sea, rao, ship.deck.edge_points, o, &rep);
   m.ship = ship.name;
   m.rho = ship.rho;
+  check_band(rep, c.max_variance_above_band, c.rao, rao.omega.empty() ? 0.0 : rao.omega.back());
   if (rep.variance_above_band > 1e-3)
     spdlog::warn("{:.2f} % of the wave variance lies above the RAO table's frequencies and moves the ship not at all",
                  100 * rep.variance_above_band);
