@@ -3,9 +3,9 @@
 // "up to 0.3 GB") through gw::h5::Writer and gw::h5::Reader, so the cost of the per-chunk
 // checksums can be compared with and without them. Prints figures only.
 //
-// The data are synthetic but shaped like a deck run: the deck is dry most of the time and the
-// water comes in bursts, so most chunks are zeros (cheap to compress) and the wet ones carry
-// full-mantissa values (dear to compress), as in a real run.
+// The data are synthetic but shaped like a deck run: the water comes in bursts, so the dry
+// chunks are zeros (cheap to compress) and the wet ones carry full-mantissa values (dear to
+// compress); the mix gives the on-disk size of a wet SS8 case.
 #include <time.h>
 
 #include <chrono>

@@ -4,6 +4,8 @@
 #include <cstring>
 #include <system_error>
 
+#include <spdlog/spdlog.h>
+
 #include "gw/errors.h"
 
 namespace gw::h5 {
@@ -33,29 +35,95 @@ struct QuietHdf5 {
 };
 const QuietHdf5 quiet_hdf5;
 
-void write_string_attr(hid_t obj, const std::string& name, const std::string& value) {
+// Chunks of about this size: small enough that reading one value does not inflate much,
+// large enough that the chunk index and the 4-byte checksums are negligible.
+constexpr hsize_t chunk_bytes = 256 * 1024;
+
+// Attributes and group members stay in the object header (checksummed) up to this many per
+// object. Past the default 8, HDF5 moves them to a fractal heap and B-tree ("dense" storage):
+// heap objects over 4 KiB ("huge") have no checksum there, and HDF5 1.10 frees garbage while
+// cleaning up after a checksum failure in a dense group's name index (a crash, not an error).
+constexpr unsigned max_compact = 1000;
+
+void keep_attributes_compact(hid_t ocpl) { H5Pset_attr_phase_change(ocpl, max_compact, max_compact); }
+void keep_links_compact(hid_t gcpl) { H5Pset_link_phase_change(gcpl, max_compact, max_compact); }
+
+// The innermost reason on HDF5's error stack, e.g. "data error detected by Fletcher32
+// checksum" or "incorrect metadata checksum after all read attempts"; "" if none.
+std::string hdf5_reason(bool* checksum) {
+  std::vector<std::string> descs;
+  H5Ewalk2(
+      H5E_DEFAULT, H5E_WALK_UPWARD,
+      [](unsigned, const H5E_error2_t* e, void* d) -> herr_t {
+        if (e->desc && *e->desc) static_cast<std::vector<std::string>*>(d)->push_back(e->desc);
+        return 0;
+      },
+      &descs);
+  *checksum = false;
+  for (const auto& s : descs)
+    if (s.find("checksum") != std::string::npos) {
+      *checksum = true;
+      return s;
+    }
+  return descs.empty() ? std::string() : descs.front();
+}
+
+Handle utf8_string_type(size_t size) {
   Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type.get(), std::max<size_t>(1, value.size()));
+  H5Tset_size(type.get(), std::max<size_t>(1, size));
+  H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
   H5Tset_cset(type.get(), H5T_CSET_UTF8);
-  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  return type;
+}
+
+// n fixed-length strings of the longest one's size, NUL-padded, back to back.
+std::vector<char> pack_strings(const std::vector<std::string>& v, size_t* size) {
+  *size = 1;
+  for (const auto& s : v) *size = std::max(*size, s.size());
+  std::vector<char> buf(v.size() * *size, '\0');
+  for (size_t i = 0; i < v.size(); ++i) std::memcpy(buf.data() + i * *size, v[i].data(), v[i].size());
+  return buf;
+}
+
+std::vector<std::string> unpack_strings(const std::vector<char>& buf, size_t size) {
+  std::vector<std::string> out;
+  for (size_t off = 0; off + size <= buf.size(); off += size) {
+    const char* p = buf.data() + off;
+    out.emplace_back(p, std::find(p, p + size, '\0'));
+  }
+  return out;
+}
+
+void check_attribute_size(const std::string& name, size_t bytes) {
+  if (bytes > Writer::max_attribute_bytes)
+    throw InternalError("attribute " + name + " has " + std::to_string(bytes) + " bytes, more than the " +
+                        std::to_string(Writer::max_attribute_bytes) +
+                        " an object header holds with its checksum; store it as a dataset");
+}
+
+void write_attr(hid_t obj, const std::string& name, hid_t type, hid_t space, const void* data) {
   if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
-  Handle a(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  Handle a(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
   if (!a) throw InternalError("cannot create attribute " + name);
+  if (data && H5Awrite(a.get(), type, data) < 0) throw InternalError("cannot write attribute " + name);
+}
+
+void write_string_attr(hid_t obj, const std::string& name, const std::string& value) {
+  check_attribute_size(name, value.size());
+  Handle type = utf8_string_type(value.size());
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   std::string v = value.empty() ? std::string(1, '\0') : value;
-  H5Awrite(a.get(), type.get(), v.data());
+  write_attr(obj, name, type.get(), space.get(), v.data());
 }
 
 void write_string_array_attr(hid_t obj, const std::string& name, const std::vector<std::string>& values) {
-  std::vector<const char*> ptrs;
-  for (auto& s : values) ptrs.push_back(s.c_str());
-  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type.get(), H5T_VARIABLE);
-  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  size_t size = 0;
+  const std::vector<char> buf = pack_strings(values, &size);
+  check_attribute_size(name, buf.size());
+  Handle type = utf8_string_type(size);
   hsize_t n = values.size();
   Handle space(n ? H5Screate_simple(1, &n, nullptr) : H5Screate(H5S_NULL), H5Sclose);
-  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
-  Handle a(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  if (n) H5Awrite(a.get(), type.get(), ptrs.data());
+  write_attr(obj, name, type.get(), space.get(), n ? buf.data() : nullptr);
 }
 
 bool link_exists(hid_t file, const std::string& path) {
@@ -68,10 +136,36 @@ bool link_exists(hid_t file, const std::string& path) {
   return H5Lexists(file, path.c_str(), H5P_DEFAULT) > 0;
 }
 
-Handle open_object(hid_t file, const std::string& path) {
+Handle open_any(hid_t file, const std::string& path) {
   if (path == "/") return Handle(H5Gopen2(file, "/", H5P_DEFAULT), H5Gclose);
   if (!link_exists(file, path)) return {};
   return Handle(H5Oopen(file, path.c_str(), H5P_DEFAULT), H5Oclose);
+}
+
+// Layout of a dataset of these dims and element size: see the class comment in gw/h5.h.
+Handle dataset_creation(const Dims& dims, size_t elem, bool compress) {
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  keep_attributes_compact(dcpl.get());
+  hsize_t total = 1;
+  for (auto d : dims) total *= d;
+  if (dims.empty() || total == 0) {
+    // HDF5 chunks only non-empty simple dataspaces; compact data lives in the object header.
+    H5Pset_layout(dcpl.get(), H5D_COMPACT);
+    return dcpl;
+  }
+  // Chunk: whole trailing dims, leading dim cut so a chunk is about chunk_bytes.
+  Dims chunk = dims;
+  const hsize_t inner = total / dims[0];
+  const hsize_t lead = std::max<hsize_t>(1, chunk_bytes / std::max<hsize_t>(1, inner * elem));
+  chunk[0] = std::min(dims[0], lead);
+  H5Pset_chunk(dcpl.get(), int(chunk.size()), chunk.data());
+  if (compress) {
+    H5Pset_shuffle(dcpl.get());
+    H5Pset_deflate(dcpl.get(), 4);
+  }
+  // Last on write, so first on read: a corrupt chunk is caught before it is inflated.
+  H5Pset_fletcher32(dcpl.get());
+  return dcpl;
 }
 
 }  // namespace
@@ -82,7 +176,14 @@ Writer::Writer(const fs::path& final_path, const std::string& schema_name, const
     std::error_code ec;
     fs::create_directories(final_.parent_path(), ec);
   }
-  file_ = Handle(H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  // The 1.10 format: checksums on every metadata structure (superblock v3, object header
+  // v2, fixed/extensible-array chunk indexes); 1.8 would index chunks by unchecksummed B-trees.
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_V110);
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+  keep_attributes_compact(fcpl.get());
+  keep_links_compact(fcpl.get());  // the root group's
+  file_ = Handle(H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose);
   if (!file_) throw IoError(tmp_.string(), "cannot create HDF5 file");
   hid_t root = file_.get();
   write_string_attr(root, "schema", schema_->name);
@@ -112,7 +213,10 @@ void Writer::ensure_groups(const std::string& path) {
   while ((pos = path.find('/', pos + 1)) != std::string::npos) {
     std::string g = path.substr(0, pos);
     if (H5Lexists(file_.get(), g.c_str(), H5P_DEFAULT) <= 0) {
-      Handle h(H5Gcreate2(file_.get(), g.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+      Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+      keep_attributes_compact(gcpl.get());
+      keep_links_compact(gcpl.get());
+      Handle h(H5Gcreate2(file_.get(), g.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose);
       if (!h) throw IoError(tmp_.string(), "cannot create group " + g);
     }
   }
@@ -134,21 +238,9 @@ void Writer::write_raw(const std::string& path, hid_t mem_type, const void* data
   ensure_groups(path);
   Handle space(dims.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(int(dims.size()), dims.data(), nullptr),
                H5Sclose);
-  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  Handle dcpl = dataset_creation(dims, H5Tget_size(mem_type), compress);
   hsize_t total = 1;
   for (auto d : dims) total *= d;
-  if (compress && !dims.empty() && total > 0) {
-    // Chunk: whole trailing dims, leading dim cut so a chunk is about 256 KiB.
-    Dims chunk = dims;
-    size_t elem = H5Tget_size(mem_type);
-    hsize_t inner = total / std::max<hsize_t>(1, dims[0]);
-    hsize_t lead = std::max<hsize_t>(1, (256 * 1024) / std::max<hsize_t>(1, inner * elem));
-    chunk[0] = std::min(dims[0], lead);
-    for (auto& c : chunk) c = std::max<hsize_t>(1, c);
-    H5Pset_chunk(dcpl.get(), int(chunk.size()), chunk.data());
-    H5Pset_shuffle(dcpl.get());
-    H5Pset_deflate(dcpl.get(), 4);
-  }
   Handle ds(H5Dcreate2(file_.get(), path.c_str(), mem_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
             H5Dclose);
   if (!ds) throw IoError(tmp_.string(), "cannot create dataset " + path);
@@ -179,17 +271,17 @@ void Writer::write(const std::string& path, const std::vector<std::string>& v) {
   const schema::Dataset* spec = schema::match(*schema_, path);
   if (!spec || spec->type != "str") throw InternalError("string dataset " + path + " not in schema " + schema_->name);
   ensure_groups(path);
-  std::vector<const char*> ptrs;
-  for (auto& s : v) ptrs.push_back(s.c_str());
-  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type.get(), H5T_VARIABLE);
-  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  size_t size = 0;
+  const std::vector<char> buf = pack_strings(v, &size);
+  Handle type = utf8_string_type(size);
   hsize_t n = v.size();
   Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-  Handle ds(H5Dcreate2(file_.get(), path.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  Handle dcpl = dataset_creation({n}, size, false);
+  Handle ds(H5Dcreate2(file_.get(), path.c_str(), type.get(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
             H5Dclose);
   if (!ds) throw IoError(tmp_.string(), "cannot create dataset " + path);
-  if (n) H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data());
+  if (n && H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
+    throw IoError(tmp_.string(), "cannot write dataset " + path);
   describe(ds.get(), *spec);
   written_.push_back(path);
 }
@@ -197,51 +289,48 @@ void Writer::write(const std::string& path, const std::vector<std::string>& v) {
 void Writer::write_string(const std::string& path, const std::string& v) {
   const schema::Dataset* spec = schema::match(*schema_, path);
   if (!spec || spec->type != "str") throw InternalError("string dataset " + path + " not in schema " + schema_->name);
+  check_attribute_size(path, v.size());  // compact, like an attribute
   ensure_groups(path);
-  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type.get(), H5T_VARIABLE);
-  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  Handle type = utf8_string_type(v.size());
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle ds(H5Dcreate2(file_.get(), path.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  Handle dcpl = dataset_creation({}, v.size(), false);
+  Handle ds(H5Dcreate2(file_.get(), path.c_str(), type.get(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
             H5Dclose);
-  const char* p = v.c_str();
-  H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &p);
+  if (!ds) throw IoError(tmp_.string(), "cannot create dataset " + path);
+  std::string s = v.empty() ? std::string(1, '\0') : v;
+  if (H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, s.data()) < 0)
+    throw IoError(tmp_.string(), "cannot write dataset " + path);
   describe(ds.get(), *spec);
   written_.push_back(path);
 }
 
 void Writer::attr(const std::string& object, const std::string& name, double v) {
-  Handle o = open_object(file_.get(), object);
+  Handle o = open_any(file_.get(), object);
   if (!o) throw InternalError("attribute on missing object " + object);
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  if (H5Aexists(o.get(), name.c_str()) > 0) H5Adelete(o.get(), name.c_str());
-  Handle a(H5Acreate2(o.get(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  H5Awrite(a.get(), H5T_NATIVE_DOUBLE, &v);
+  write_attr(o.get(), name, H5T_NATIVE_DOUBLE, space.get(), &v);
 }
 void Writer::attr(const std::string& object, const std::string& name, int64_t v) {
-  Handle o = open_object(file_.get(), object);
+  Handle o = open_any(file_.get(), object);
   if (!o) throw InternalError("attribute on missing object " + object);
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  if (H5Aexists(o.get(), name.c_str()) > 0) H5Adelete(o.get(), name.c_str());
-  Handle a(H5Acreate2(o.get(), name.c_str(), H5T_NATIVE_INT64, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  H5Awrite(a.get(), H5T_NATIVE_INT64, &v);
+  write_attr(o.get(), name, H5T_NATIVE_INT64, space.get(), &v);
 }
 void Writer::attr(const std::string& object, const std::string& name, const std::string& v) {
-  Handle o = open_object(file_.get(), object);
+  Handle o = open_any(file_.get(), object);
   if (!o) throw InternalError("attribute on missing object " + object);
   write_string_attr(o.get(), name, v);
 }
 void Writer::attr(const std::string& object, const std::string& name, const std::vector<double>& v) {
-  Handle o = open_object(file_.get(), object);
+  Handle o = open_any(file_.get(), object);
   if (!o) throw InternalError("attribute on missing object " + object);
+  check_attribute_size(name, v.size() * sizeof(double));
   hsize_t n = v.size();
-  Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-  if (H5Aexists(o.get(), name.c_str()) > 0) H5Adelete(o.get(), name.c_str());
-  Handle a(H5Acreate2(o.get(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  if (n) H5Awrite(a.get(), H5T_NATIVE_DOUBLE, v.data());
+  Handle space(n ? H5Screate_simple(1, &n, nullptr) : H5Screate(H5S_NULL), H5Sclose);
+  write_attr(o.get(), name, H5T_NATIVE_DOUBLE, space.get(), n ? v.data() : nullptr);
 }
 void Writer::attr(const std::string& object, const std::string& name, const std::vector<std::string>& v) {
-  Handle o = open_object(file_.get(), object);
+  Handle o = open_any(file_.get(), object);
   if (!o) throw InternalError("attribute on missing object " + object);
   write_string_array_attr(o.get(), name, v);
 }
@@ -263,6 +352,17 @@ void Writer::commit() {
 
 // ---------------------------------------------------------------------------------------
 
+void Reader::fail(const std::string& what) const {
+  bool checksum = false;
+  const std::string reason = hdf5_reason(&checksum);
+  std::string msg = what;
+  if (checksum)
+    msg += ": checksum mismatch, the file is corrupt (HDF5: " + reason + ")";
+  else if (!reason.empty())
+    msg += " (HDF5: " + reason + ")";
+  throw BadFile(path_.string(), msg, schema_->make_target);
+}
+
 Reader::Reader(const fs::path& path, const std::string& schema_name, int min_version)
     : path_(path), schema_(&schema::find(schema_name)) {
   const std::string rebuild = schema_->make_target;
@@ -270,7 +370,7 @@ Reader::Reader(const fs::path& path, const std::string& schema_name, int min_ver
   if (H5Fis_hdf5(path.c_str()) <= 0)
     throw BadFile(path.string(), "not an HDF5 file (expected " + schema_name + ")", rebuild);
   file_ = Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file_) throw BadFile(path.string(), "cannot open HDF5 file (truncated or corrupt?)", rebuild);
+  if (!file_) fail("cannot open HDF5 file (truncated or corrupt?)");
   if (!has_attr("/", "schema"))
     throw BadFile(path.string(), "no 'schema' attribute: not a greenwater file (expected " + schema_name + ")",
                   rebuild);
@@ -285,17 +385,67 @@ Reader::Reader(const fs::path& path, const std::string& schema_name, int min_ver
                       (lo == schema_->version ? std::to_string(lo)
                                               : std::to_string(lo) + ".." + std::to_string(schema_->version)),
                   rebuild);
+  // Superblock version 3 is the 1.10 format the Writer uses (checksums throughout).
+  H5F_info2_t info;
+  checksummed_ = H5Fget_info2(file_.get(), &info) >= 0 && info.super.version >= 3;
+  if (!checksummed_)
+    spdlog::warn("{}: written without checksums (by an earlier greenwater or another tool): corruption in it "
+                 "cannot be detected; rebuild it with `{}`",
+                 path.string(), rebuild);
 }
 
-bool Reader::has(const std::string& path) const { return link_exists(file_.get(), path); }
+bool Reader::has(const std::string& path) const {
+  if (path == "/") return true;
+  // Every prefix: H5Lexists fails on a missing intermediate group. A failure that is not
+  // absence (a corrupt group) must not read as "absent", which would skip optional data.
+  size_t pos = 0;
+  for (;;) {
+    pos = path.find('/', pos + 1);
+    const std::string prefix = path.substr(0, pos);
+    const htri_t e = H5Lexists(file_.get(), prefix.c_str(), H5P_DEFAULT);
+    if (e < 0) fail("cannot look up " + prefix);
+    if (e == 0) return false;
+    if (pos == std::string::npos) return true;
+  }
+}
+
+Handle Reader::open_object(const std::string& path) const {
+  if (path == "/") {
+    Handle g(H5Gopen2(file_.get(), "/", H5P_DEFAULT), H5Gclose);
+    if (!g) fail("cannot open the root group");
+    return g;
+  }
+  if (!has(path)) return {};
+  Handle o(H5Oopen(file_.get(), path.c_str(), H5P_DEFAULT), H5Oclose);
+  if (!o) fail("cannot open " + path);
+  return o;
+}
+
+Handle Reader::open_dataset(const std::string& path) const {
+  if (!has(path)) throw BadFile(path_.string(), "missing dataset " + path, schema_->make_target);
+  Handle o(H5Oopen(file_.get(), path.c_str(), H5P_DEFAULT), H5Oclose);
+  if (!o) fail("cannot open dataset " + path);
+  if (H5Iget_type(o.get()) != H5I_DATASET)
+    throw BadFile(path_.string(), path + " is not a dataset", schema_->make_target);
+  return o;  // a dataset id, closed by H5Oclose like any object
+}
+
+Handle Reader::open_attr(const std::string& object, const std::string& name) const {
+  Handle o = open_object(object);
+  const htri_t e = o ? H5Aexists(o.get(), name.c_str()) : 0;
+  if (e < 0) fail("cannot look up attribute " + object + "@" + name);
+  if (e == 0) throw BadFile(path_.string(), "missing attribute " + object + "@" + name, schema_->make_target);
+  Handle a(H5Aopen(o.get(), name.c_str(), H5P_DEFAULT), H5Aclose);
+  if (!a) fail("cannot open attribute " + object + "@" + name);
+  return a;
+}
 
 Dims Reader::dims(const std::string& path) const {
-  if (!has(path)) throw BadFile(path_.string(), "missing dataset " + path, schema_->make_target);
-  Handle ds(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), H5Dclose);
-  if (!ds) throw BadFile(path_.string(), path + " is not a dataset", schema_->make_target);
+  Handle ds = open_dataset(path);
   Handle space(H5Dget_space(ds.get()), H5Sclose);
-  int rank = H5Sget_simple_extent_ndims(space.get());
-  Dims d(static_cast<size_t>(std::max(rank, 0)));
+  const int rank = space ? H5Sget_simple_extent_ndims(space.get()) : -1;
+  if (rank < 0) fail("cannot read the dataspace of " + path);
+  Dims d(static_cast<size_t>(rank));
   if (rank > 0) H5Sget_simple_extent_dims(space.get(), d.data(), nullptr);
   return d;
 }
@@ -323,14 +473,15 @@ std::vector<char> Reader::read_raw(const std::string& path, hid_t mem_type, size
   hsize_t n = 1;
   for (auto x : d) n *= x;
   std::vector<char> buf(n * elem);
-  Handle ds(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), H5Dclose);
+  Handle ds = open_dataset(path);
   Handle ftype(H5Dget_type(ds.get()), H5Tclose);
+  if (!ftype) fail("cannot read the element type of " + path);
   H5T_class_t cls = H5Tget_class(ftype.get());
   H5T_class_t want = H5Tget_class(mem_type);
   if (cls != want)
     throw BadFile(path_.string(), "dataset " + path + " has the wrong element type", schema_->make_target);
   if (n > 0 && H5Dread(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
-    throw BadFile(path_.string(), "cannot read dataset " + path + " (corrupt?)", schema_->make_target);
+    fail("cannot read dataset " + path);
   if (dims_out) *dims_out = d;
   return buf;
 }
@@ -349,11 +500,10 @@ std::vector<float> Reader::read_f32(const std::string& p, Dims* d, int r) const 
   return from_bytes<float>(read_raw(p, H5T_NATIVE_FLOAT, sizeof(float), d, r));
 }
 std::vector<double> Reader::read_f32_or_f64(const std::string& p, Dims* d, int r) const {
-  if (!has(p)) throw BadFile(path_.string(), "missing dataset " + p, schema_->make_target);
   {
-    Handle ds(H5Dopen2(file_.get(), p.c_str(), H5P_DEFAULT), H5Dclose);
-    if (!ds) throw BadFile(path_.string(), p + " is not a dataset", schema_->make_target);
+    Handle ds = open_dataset(p);
     Handle ftype(H5Dget_type(ds.get()), H5Tclose);
+    if (!ftype) fail("cannot read the element type of " + p);
     const size_t size = H5Tget_size(ftype.get());
     if (H5Tget_class(ftype.get()) != H5T_FLOAT || (size != 4 && size != 8))
       throw BadFile(path_.string(), "dataset " + p + " is not f32 or f64", schema_->make_target);
@@ -363,6 +513,9 @@ std::vector<double> Reader::read_f32_or_f64(const std::string& p, Dims* d, int r
 }
 std::vector<int32_t> Reader::read_i32(const std::string& p, Dims* d, int r) const {
   return from_bytes<int32_t>(read_raw(p, H5T_NATIVE_INT32, sizeof(int32_t), d, r));
+}
+std::vector<int64_t> Reader::read_i64(const std::string& p, Dims* d, int r) const {
+  return from_bytes<int64_t>(read_raw(p, H5T_NATIVE_INT64, sizeof(int64_t), d, r));
 }
 std::vector<uint8_t> Reader::read_u8(const std::string& p, Dims* d, int r) const {
   return from_bytes<uint8_t>(read_raw(p, H5T_NATIVE_UINT8, sizeof(uint8_t), d, r));
@@ -384,24 +537,31 @@ Eigen::MatrixXd Reader::read_matrix(const std::string& path) const {
 }
 
 std::vector<std::string> Reader::read_strings(const std::string& path) const {
-  if (!has(path)) throw BadFile(path_.string(), "missing dataset " + path, schema_->make_target);
-  Handle ds(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), H5Dclose);
+  Handle ds = open_dataset(path);
   Handle space(H5Dget_space(ds.get()), H5Sclose);
-  hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  const hssize_t n = space ? H5Sget_simple_extent_npoints(space.get()) : -1;
   Handle ftype(H5Dget_type(ds.get()), H5Tclose);
-  if (H5Tget_class(ftype.get()) != H5T_STRING || H5Tis_variable_str(ftype.get()) <= 0)
-    throw BadFile(path_.string(), "dataset " + path + " is not a variable-length string dataset", schema_->make_target);
-  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type.get(), H5T_VARIABLE);
-  // The memory type must carry the file's character set: HDF5 does not convert ASCII <-> UTF-8.
-  H5Tset_cset(type.get(), H5Tget_cset(ftype.get()));
-  std::vector<char*> ptrs(static_cast<size_t>(n), nullptr);
-  if (n > 0 && H5Dread(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0)
-    throw BadFile(path_.string(), "cannot read string dataset " + path, schema_->make_target);
+  if (n < 0 || !ftype) fail("cannot read the dataspace or type of " + path);
+  if (H5Tget_class(ftype.get()) != H5T_STRING)
+    throw BadFile(path_.string(), "dataset " + path + " is not a string dataset", schema_->make_target);
   std::vector<std::string> out;
-  for (char* p : ptrs) out.emplace_back(p ? p : "");
-  if (n > 0) H5Dvlen_reclaim(type.get(), space.get(), H5P_DEFAULT, ptrs.data());
-  return out;
+  if (H5Tis_variable_str(ftype.get()) > 0) {
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type.get(), H5T_VARIABLE);
+    // The memory type must carry the file's character set: HDF5 does not convert ASCII <-> UTF-8.
+    H5Tset_cset(type.get(), H5Tget_cset(ftype.get()));
+    std::vector<char*> ptrs(static_cast<size_t>(n), nullptr);
+    if (n > 0 && H5Dread(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0)
+      fail("cannot read string dataset " + path);
+    for (char* p : ptrs) out.emplace_back(p ? p : "");
+    if (n > 0) H5Dvlen_reclaim(type.get(), space.get(), H5P_DEFAULT, ptrs.data());
+    return out;
+  }
+  const size_t size = H5Tget_size(ftype.get());
+  std::vector<char> buf(static_cast<size_t>(n) * size);
+  if (n > 0 && H5Dread(ds.get(), ftype.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
+    fail("cannot read string dataset " + path);
+  return unpack_strings(buf, size);
 }
 
 std::string Reader::read_string(const std::string& path) const {
@@ -411,15 +571,52 @@ std::string Reader::read_string(const std::string& path) const {
 }
 
 bool Reader::has_attr(const std::string& object, const std::string& name) const {
-  Handle o = open_object(file_.get(), object);
-  return o && H5Aexists(o.get(), name.c_str()) > 0;
+  Handle o = open_object(object);
+  if (!o) return false;
+  const htri_t e = H5Aexists(o.get(), name.c_str());
+  if (e < 0) fail("cannot look up attribute " + object + "@" + name);
+  return e > 0;
+}
+
+bool Reader::attr_is_string(const std::string& object, const std::string& name) const {
+  Handle a = open_attr(object, name);
+  Handle ftype(H5Aget_type(a.get()), H5Tclose);
+  if (!ftype) fail("cannot read the type of attribute " + object + "@" + name);
+  return H5Tget_class(ftype.get()) == H5T_STRING;
+}
+
+std::vector<std::string> Reader::attr_names(const std::string& object) const {
+  Handle o = open_object(object);
+  if (!o) throw BadFile(path_.string(), "missing object " + object, schema_->make_target);
+  std::vector<std::string> names;
+  hsize_t idx = 0;
+  if (H5Aiterate2(
+          o.get(), H5_INDEX_NAME, H5_ITER_INC, &idx,
+          [](hid_t, const char* name, const H5A_info_t*, void* d) -> herr_t {
+            static_cast<std::vector<std::string>*>(d)->push_back(name);
+            return 0;
+          },
+          &names) < 0)
+    fail("cannot list the attributes of " + object);
+  return names;
+}
+
+std::vector<double> Reader::attr_f64s(const std::string& object, const std::string& name) const {
+  Handle a = open_attr(object, name);
+  Handle space(H5Aget_space(a.get()), H5Sclose);
+  Handle ftype(H5Aget_type(a.get()), H5Tclose);
+  const hssize_t n = space ? H5Sget_simple_extent_npoints(space.get()) : -1;
+  if (n < 0 || !ftype) fail("cannot read attribute " + object + "@" + name);
+  const H5T_class_t cls = H5Tget_class(ftype.get());
+  if (cls != H5T_FLOAT && cls != H5T_INTEGER)
+    throw BadFile(path_.string(), "attribute " + object + "@" + name + " is not numeric", schema_->make_target);
+  std::vector<double> v(static_cast<size_t>(n));
+  if (n > 0 && H5Aread(a.get(), H5T_NATIVE_DOUBLE, v.data()) < 0) fail("cannot read attribute " + object + "@" + name);
+  return v;
 }
 
 double Reader::attr_f64(const std::string& object, const std::string& name) const {
-  Handle o = open_object(file_.get(), object);
-  if (!o || H5Aexists(o.get(), name.c_str()) <= 0)
-    throw BadFile(path_.string(), "missing attribute " + object + "@" + name, schema_->make_target);
-  Handle a(H5Aopen(o.get(), name.c_str(), H5P_DEFAULT), H5Aclose);
+  Handle a = open_attr(object, name);
   Handle space(H5Aget_space(a.get()), H5Sclose);
   if (H5Sget_simple_extent_npoints(space.get()) != 1)
     throw BadFile(path_.string(), "attribute " + object + "@" + name + " is not a scalar", schema_->make_target);
@@ -429,42 +626,53 @@ double Reader::attr_f64(const std::string& object, const std::string& name) cons
   return v;
 }
 
-std::string Reader::attr_string(const std::string& object, const std::string& name) const {
-  Handle o = open_object(file_.get(), object);
-  if (!o || H5Aexists(o.get(), name.c_str()) <= 0)
-    throw BadFile(path_.string(), "missing attribute " + object + "@" + name, schema_->make_target);
-  Handle a(H5Aopen(o.get(), name.c_str(), H5P_DEFAULT), H5Aclose);
+std::vector<std::string> Reader::attr_strings(const std::string& object, const std::string& name) const {
+  Handle a = open_attr(object, name);
   Handle ftype(H5Aget_type(a.get()), H5Tclose);
+  Handle space(H5Aget_space(a.get()), H5Sclose);
+  const hssize_t n = space ? H5Sget_simple_extent_npoints(space.get()) : -1;
+  if (n < 0 || !ftype) fail("cannot read attribute " + object + "@" + name);
   if (H5Tget_class(ftype.get()) != H5T_STRING)
     throw BadFile(path_.string(), "attribute " + object + "@" + name + " is not a string", schema_->make_target);
   if (H5Tis_variable_str(ftype.get()) > 0) {
-    char* p = nullptr;
     Handle mt(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(mt.get(), H5T_VARIABLE);
     H5Tset_cset(mt.get(), H5Tget_cset(ftype.get()));
-    H5Aread(a.get(), mt.get(), &p);
-    std::string s = p ? p : "";
-    H5free_memory(p);
-    return s;
+    std::vector<char*> ptrs(static_cast<size_t>(n), nullptr);
+    if (n > 0 && H5Aread(a.get(), mt.get(), ptrs.data()) < 0) fail("cannot read attribute " + object + "@" + name);
+    std::vector<std::string> out;
+    for (char* p : ptrs) {
+      out.emplace_back(p ? p : "");
+      H5free_memory(p);
+    }
+    return out;
   }
-  size_t n = H5Tget_size(ftype.get());
-  std::string s(n, '\0');
-  H5Aread(a.get(), ftype.get(), s.data());
-  s.erase(std::find(s.begin(), s.end(), '\0'), s.end());
-  return s;
+  const size_t size = H5Tget_size(ftype.get());
+  std::vector<char> buf(static_cast<size_t>(n) * size);
+  if (n > 0 && H5Aread(a.get(), ftype.get(), buf.data()) < 0) fail("cannot read attribute " + object + "@" + name);
+  return unpack_strings(buf, size);
+}
+
+std::string Reader::attr_string(const std::string& object, const std::string& name) const {
+  auto v = attr_strings(object, name);
+  if (v.size() != 1)
+    throw BadFile(path_.string(), "attribute " + object + "@" + name + " is not a single string", schema_->make_target);
+  return v[0];
 }
 
 std::vector<std::string> Reader::list(const std::string& group) const {
   std::vector<std::string> names;
   if (!has(group)) return names;
   Handle g(H5Gopen2(file_.get(), group.c_str(), H5P_DEFAULT), H5Gclose);
-  if (!g) return names;
+  if (!g) fail("cannot open group " + group);
   H5G_info_t info;
-  H5Gget_info(g.get(), &info);
+  if (H5Gget_info(g.get(), &info) < 0) fail("cannot read group " + group);
   for (hsize_t i = 0; i < info.nlinks; ++i) {
     ssize_t len = H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+    if (len < 0) fail("cannot list group " + group);
     std::string s(static_cast<size_t>(len) + 1, '\0');
-    H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, s.data(), s.size(), H5P_DEFAULT);
+    if (H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, s.data(), s.size(), H5P_DEFAULT) < 0)
+      fail("cannot list group " + group);
     s.resize(static_cast<size_t>(len));
     names.push_back(s);
   }
