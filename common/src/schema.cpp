@@ -78,6 +78,18 @@ std::string render_markdown() {
     << "in [conventions.md](conventions.md). Each dataset carries the attributes `units`, `dims`, `frame` and\n"
     << "`description` from this registry. A reader that finds another schema or version stops with exit\n"
     << "code 4 and names the make target that rebuilds the file.\n\n"
+    << "## Storage and checksums\n\n"
+    << "Files are written in the HDF5 1.10 format (superblock version 3), in which the superblock, every\n"
+    << "object header (holding the attributes, the group members and the scalar datasets, stored compact)\n"
+    << "and every chunk index carry a checksum. Every dataset with at least one element and one dimension is\n"
+    << "chunked with the Fletcher32 checksum filter (after shuffle and deflate where compressed; `h5dump -p`\n"
+    << "shows `CHECKSUM FLETCHER32`). Strings, in datasets and attributes, are fixed-length (NUL-padded,\n"
+    << "UTF-8): variable-length data would live in HDF5's global heap, which has no checksum. HDF5 checks all\n"
+    << "of it on every read; greenwater's readers (`gw::h5::Reader`) stop with exit code 4 naming the file,\n"
+    << "the dataset or attribute, the checksum mismatch and the make target. h5py reads the files as usual\n"
+    << "(fixed-length strings come back as `bytes`). Files written before checksums were stored (superblock\n"
+    << "version 0, variable-length strings) are still read, with a warning that corruption in them would go\n"
+    << "unnoticed; the study DAG rewrites them anyway, since every product depends on the tool that makes it.\n\n"
     << "## Attributes on the root group of every file\n\n| attribute | type | meaning |\n|---|---|---|\n";
   for (const auto& a : provenance_attributes()) o << "| `" << a.name << "` | " << a.type << " | " << a.description << " |\n";
   o << "\n";

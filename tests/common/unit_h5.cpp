@@ -3,6 +3,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "gw/errors.h"
 #include "gw/h5.h"
@@ -158,7 +160,8 @@ TEST(H5, SchemaPathWildcards) {
 
 TEST(H5, StringDatasetsRoundTrip) {
   // A loads-schema header plus one UTF-8 string dataset, written through the C API the way
-  // Writer does, read back with Reader (character sets must match for HDF5 to read).
+  // Writer did before checksums (variable-length), read back with Reader (character sets must
+  // match for HDF5 to read).
   fs::path f = tmpdir() / "strings.h5";
   {
     hid_t file = H5Fcreate(f.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
@@ -220,4 +223,82 @@ TEST(H5, ReadF32OrF64) {
   } catch (const gw::BadFile& e) {
     EXPECT_NE(std::string(e.what()).find("not f32 or f64"), std::string::npos) << e.what();
   }
+}
+
+// Corruption at rest (issue 12, docs/file-formats.md "Storage and checksums"): what the Writer
+// lays down so that HDF5 checks every byte a reader uses.
+TEST(H5, EveryDatasetAndAttributeIsChecksummed) {
+  fs::path f = tmpdir() / "checksums.h5";
+  {
+    gw::h5::Writer w(f, "greenwater.loads", prov());
+    std::vector<double> t(1000);
+    for (size_t i = 0; i < t.size(); ++i) t[i] = 0.1 * double(i);
+    w.write("/time", t.data(), {t.size()}, true);
+    w.write("/surface_names", std::vector<std::string>{"deck", "bulwark_p\xc3\xb6rt", ""});
+    w.write_scalar("/surfaces/deck/stats/max_pressure/threshold", 2.5);
+    w.write("/surfaces/deck/stats/max_pressure/peaks", std::vector<double>{});
+    w.attr("/", "paths", std::vector<std::string>{"a", "bcd"});
+    for (int i = 0; i < 20; ++i) w.attr("/", "extra" + std::to_string(i), double(i));  // past HDF5's 8 compact
+    fill_required(w);
+    w.commit();
+  }
+  gw::h5::Handle file(H5Fopen(f.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  H5F_info2_t fi;
+  ASSERT_GE(H5Fget_info2(file.get(), &fi), 0);
+  EXPECT_EQ(fi.super.version, 3u);  // 1.10 format: checksummed superblock, headers, chunk indexes
+  auto filters = [&](const char* path) {
+    gw::h5::Handle ds(H5Dopen2(file.get(), path, H5P_DEFAULT), H5Dclose);
+    gw::h5::Handle dcpl(H5Dget_create_plist(ds.get()), H5Pclose);
+    std::vector<H5Z_filter_t> v;
+    if (H5Pget_layout(dcpl.get()) == H5D_COMPACT) v.push_back(-1);
+    for (int i = 0; i < H5Pget_nfilters(dcpl.get()); ++i) {
+      unsigned flags = 0, cd[8];
+      size_t ncd = 8;
+      v.push_back(H5Pget_filter2(dcpl.get(), unsigned(i), &flags, &ncd, cd, 0, nullptr, nullptr));
+    }
+    return v;
+  };
+  // Compressed: the checksum comes last on write, so first on read (before inflating).
+  EXPECT_EQ(filters("/time"), (std::vector<H5Z_filter_t>{H5Z_FILTER_SHUFFLE, H5Z_FILTER_DEFLATE, H5Z_FILTER_FLETCHER32}));
+  EXPECT_EQ(filters("/surfaces/deck/normal_force"), std::vector<H5Z_filter_t>{H5Z_FILTER_FLETCHER32});
+  EXPECT_EQ(filters("/surface_names"), std::vector<H5Z_filter_t>{H5Z_FILTER_FLETCHER32});
+  // Scalars and empty datasets cannot be chunked: compact, inside the checksummed header.
+  EXPECT_EQ(filters("/surfaces/deck/stats/max_pressure/threshold"), std::vector<H5Z_filter_t>{-1});
+  EXPECT_EQ(filters("/surfaces/deck/stats/max_pressure/peaks"), std::vector<H5Z_filter_t>{-1});
+  // No variable-length strings (their global heap has no checksum).
+  {
+    gw::h5::Handle ds(H5Dopen2(file.get(), "/surface_names", H5P_DEFAULT), H5Dclose);
+    gw::h5::Handle ty(H5Dget_type(ds.get()), H5Tclose);
+    EXPECT_EQ(H5Tis_variable_str(ty.get()), 0);
+    gw::h5::Handle a(H5Aopen(file.get(), "input_paths", H5P_DEFAULT), H5Aclose);
+    gw::h5::Handle aty(H5Aget_type(a.get()), H5Tclose);
+    EXPECT_EQ(H5Tis_variable_str(aty.get()), 0);
+  }
+  // Attributes and group members stay in the object headers (no dense heap storage).
+  H5O_info_t oi;
+  ASSERT_GE(H5Oget_info2(file.get(), &oi, H5O_INFO_META_SIZE | H5O_INFO_NUM_ATTRS), 0);
+  EXPECT_GT(oi.num_attrs, 28u);
+  EXPECT_EQ(oi.meta_size.attr.heap_size, 0u);
+  EXPECT_EQ(oi.meta_size.attr.index_size, 0u);
+  H5G_info_t gi;
+  ASSERT_GE(H5Gget_info_by_name(file.get(), "/surfaces/deck", &gi, H5P_DEFAULT), 0);
+  EXPECT_EQ(gi.storage_type, H5G_STORAGE_TYPE_COMPACT);
+  // Read back through the Reader, strings included.
+  gw::h5::Reader r(f, "greenwater.loads");
+  EXPECT_TRUE(r.checksummed());
+  EXPECT_EQ(r.read_strings("/surface_names"), (std::vector<std::string>{"deck", "bulwark_p\xc3\xb6rt", ""}));
+  EXPECT_EQ(r.attr_strings("/", "paths"), (std::vector<std::string>{"a", "bcd"}));
+  EXPECT_EQ(r.attr_string("/", "schema"), "greenwater.loads");
+  EXPECT_EQ(r.read_scalar("/surfaces/deck/stats/max_pressure/threshold"), 2.5);
+  EXPECT_EQ(r.read_f64("/surfaces/deck/stats/max_pressure/peaks").size(), 0u);
+  EXPECT_EQ(r.read_f64("/time")[999], 0.1 * 999);
+  EXPECT_EQ(r.attr_f64s("/", "extra7"), std::vector<double>{7.0});
+  EXPECT_TRUE(r.attr_is_string("/", "tool"));
+  EXPECT_FALSE(r.attr_is_string("/", "schema_version"));
+}
+
+TEST(H5, AttributeTooLargeForAHeaderIsRefused) {
+  gw::h5::Writer w(tmpdir() / "bigattr.h5", "greenwater.loads", prov());
+  EXPECT_THROW(w.attr("/", "big", std::string(gw::h5::Writer::max_attribute_bytes + 1, 'x')), gw::InternalError);
+  EXPECT_NO_THROW(w.attr("/", "fits", std::string(gw::h5::Writer::max_attribute_bytes, 'x')));
 }
