@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -36,9 +37,10 @@ const std::string bin = std::string(GW_BINARY_DIR) + "/bin/";
 const fs::path src = GW_SOURCE_DIR;
 constexpr int flips_per_file = 200;
 
+// One directory per process: ctest runs each TEST as its own process, in parallel.
 fs::path dir() {
   static const fs::path d = [] {
-    fs::path p = fs::path(GW_BINARY_DIR) / "test_tmp" / "bitflip";
+    fs::path p = fs::path(GW_BINARY_DIR) / "test_tmp" / "bitflip" / std::to_string(::getpid());
     fs::remove_all(p);
     fs::create_directories(p);
     return p;
@@ -290,6 +292,7 @@ TEST(BitFlip, EveryHandoffFileRejectsOrReadsIdentical) {
                 100.0 * t.rejected_checksum / flips_per_file, 100.0 * t.identical / flips_per_file);
     EXPECT_EQ(t.rejected + t.identical, flips_per_file) << f.name;
   }
+  if (!HasFailure()) fs::remove_all(dir());
 }
 
 // The two mechanisms: a flipped byte of a chunked dataset fails its Fletcher32 check, one of
@@ -326,4 +329,5 @@ TEST(BitFlip, MessageNamesFileDatasetAndTarget) {
   expect_checksum_error(motion, std::string(reinterpret_cast<const char*>(&t[5]), 2 * sizeof(double)), "/time");
   const double dur = gw::h5::Reader(rel.path, rel.schema).read_scalar("/summary/duration_s");
   expect_checksum_error(rel, std::string(reinterpret_cast<const char*>(&dur), sizeof dur), "/summary/duration_s");
+  if (!HasFailure()) fs::remove_all(dir());
 }
