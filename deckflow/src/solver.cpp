@@ -357,7 +357,12 @@ struct Solver::Impl {
   // Step faces (Domain::step_faces): x-faces by cell row, y-faces by face row + 1 (as yrow).
   std::vector<int> sxrow_s, sxrow, syrow_s, syrow;
   std::vector<double> row_clip1, row_clip2, row_hmax, row_hsum;
-  std::vector<int> row_i0, row_i1;
+  std::vector<int> row_i0, row_i1;  // wet columns of each padded row of the state (i0 > i1: dry)
+  // Active columns of each row in the step (act0 > act1: none), computed from the wet columns
+  // and the possible inflow cells of the rows around it; the columns of each row where the
+  // spare arrays may be non-zero; the cells of each row where inflow is possible in the
+  // current advance_to() call.
+  std::vector<int> act0, act1, sp0, sp1, in0, in1;
   std::vector<int> fx0, fx1;  // first and last fluid column of each row (fx0 > fx1: none)
   std::vector<double> blk_sx, blk_sy, blk_mn;
   std::vector<double> elev, evx, evy;
@@ -367,12 +372,10 @@ struct Solver::Impl {
   Eigen::Vector3d rref = Eigen::Vector3d::Zero();
   Field F;
   Forcing fc;
-  // Active box of the step (cells), the box where the spare arrays may be non-zero, and the
-  // wet box of the state (valid after a step; set_state invalidates it).
+  // Active box of the step (cells: the bounding box of the active columns), and whether the wet
+  // columns (row_i0, row_i1) and hmax describe the state (set_state invalidates them).
   int r0 = 0, r1 = -1, c0 = 0, c1 = -1;
-  int sr0 = 0, sr1 = -1, sc0 = 0, sc1 = -1;
   bool wet_valid = false;
-  int wj0 = 0, wj1 = -1, wi0 = 0, wi1 = -1;
   double hmax = 0;
   Timing timing;
   double clk = 0;  // thread CPU time at the last lap
@@ -408,8 +411,10 @@ void set_forcing(Impl& m, const Params& p, const Environment& env, double t) {
   f.hmin = p.h_min, f.gfloor = p.gn_floor;
 }
 
-// Boundary faces of the active box (exact Riemann solutions) on the stage state: U0, or
-// (stage 2) U1 formed from U0 and L(U0) exactly as the sweep forms it. Fixed order.
+// Boundary faces of the active cells (exact Riemann solutions) on the stage state: U0, or
+// (stage 2) U1 formed from U0 and L(U0) exactly as the sweep forms it. Fixed order. A face of a
+// cell outside its row's active columns carries nothing (the cell is dry and the sea cannot
+// reach it in this motion step).
 void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, bool s2, double dt, StageOut& so,
                     double& bsx, double& bsy) {
   if (env.n_edge_points() > 0) env.edge(t, m.elev.data(), m.evx.data(), m.evy.data());
@@ -419,7 +424,10 @@ void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, 
     for (int e = m.crow_s[j]; e < m.crow_s[j + 1]; ++e) {
       const int n = m.crow[e];
       const BoundaryFace& f = d.faces[size_t(n)];
-      if (f.i < m.c0 || f.i > m.c1) continue;
+      if (f.i < m.act0[size_t(j)] || f.i > m.act1[size_t(j)]) {
+        m.bq[size_t(n)] = m.bm[size_t(n)] = m.bt[size_t(n)] = 0.0;
+        continue;
+      }
       const size_t c = m.bcell[size_t(n)];
       double h = m.h[c], hu = m.hu[c], hv = m.hv[c], cl;
       if (s2) stage1_state(m.h[c], m.hu[c], m.hv[c], m.lh[c], m.lhu[c], m.lhv[c], m.fl[c], dt, fc.hmin, h, hu, hv, cl);
@@ -556,26 +564,36 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
   const int qa = 2, qb = nq - 3;    // the box columns
   const double idx = 1.0 / d.dx, idy = 1.0 / d.dy;
   const double* __restrict xc = m.xcol.data() + (off + 2);
-  // The cells of row j that are updated: its fluid columns inside the box (buffer columns lo..hi,
-  // empty when lo > hi). The slopes, faces and updates of a row run over these ranges and their
-  // unions with the neighbouring rows' only: outside them every cell is solid (h = 0, masked), so
-  // the result is the same as sweeping the whole box (bit for bit; 3-4 % faster on the
-  // benchmark bow deck, more where the box spans a narrowing bow).
+  // The cells of row j that are updated: its fluid columns inside its active columns (buffer
+  // columns lo..hi, empty when lo > hi). The slopes, faces and updates of a row run over these
+  // ranges and their unions with the neighbouring rows' only: outside them every cell is solid,
+  // or dry with dry cells all around (h = 0, no flux through any of its faces, no source), so
+  // the result is the same as sweeping the whole box (bit for bit).
   struct Span {
     int lo, hi;
   };
   auto span = [&](int j) {
     if (j < m.r0 || j > m.r1) return Span{1 << 29, -(1 << 29)};
-    return Span{std::max(m.c0, m.fx0[size_t(j)]) - off, std::min(m.c1, m.fx1[size_t(j)]) - off};
+    return Span{std::max(m.act0[size_t(j)], m.fx0[size_t(j)]) - off, std::min(m.act1[size_t(j)], m.fx1[size_t(j)]) - off};
   };
   auto hull = [](Span a, Span b) { return Span{std::min(a.lo, b.lo), std::max(a.hi, b.hi)}; };
+  // The columns whose primitives row j must hold: its own cells with their x-stencil (2 each
+  // side), and the cells of the rows within 2 (their y-slopes and y-faces read row j).
+  auto prim_span = [&](int j) {
+    Span s = span(j);
+    if (s.lo <= s.hi) s.lo -= 2, s.hi += 2;
+    for (int k : {j - 2, j - 1, j + 1, j + 2}) s = hull(s, span(k));
+    return Span{std::max(s.lo, 0), std::min(s.hi, nq - 1)};
+  };
 
   // Each lambda copies the scalars it uses: a captured reference inside the loop stops the
   // vectoriser ("no vectype"), and then sqrt and the divisions run scalar.
   auto prim_row = [&](int j) {
     const Forcing f = fc;
     const double hm = hmin, dtl = dt;
-    const int n = nq, a0 = qa, a1 = qb;
+    const Span ps = prim_span(j), us = span(j);
+    // From a whole vector below the first column (aligned loads; the extra lanes are not used).
+    const int p0 = ps.lo & ~7, n = ps.hi - p0 + 1, a0 = us.lo, a1 = us.hi;
     const int s = (j + 8) & 3;
     const double* __restrict X = xc;
     const size_t g = m.P(off, j);
@@ -599,10 +617,10 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
       const double* __restrict lh = m.lh.data() + g;
       const double* __restrict lhu = m.lhu.data() + g;
       const double* __restrict lhv = m.lhv.data() + g;
-      const bool rowin = j >= m.r0 && j <= m.r1;
+      // L(U0) is only set on the updated cells (a = 0 elsewhere: those cells are dry and stay so).
 #pragma omp simd reduction(+ : cl)
-      for (int q = 0; q < r8(n); ++q) {
-        const double a = rowin && q >= a0 && q <= a1 ? dtl : 0.0;
+      for (int q = p0; q < p0 + r8(n); ++q) {
+        const double a = q >= a0 && q <= a1 ? dtl : 0.0;
         double hh, hhu, hhv, c;
         stage1_state(h0[q], hu0[q], hv0[q], lh[q], lhu[q], lhv[q], fl[q], a, hm, hh, hhu, hhv, c);
         cl += c;
@@ -615,7 +633,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     } else {
       (void)hm, (void)dtl, (void)a0, (void)a1;
 #pragma omp simd
-      for (int q = 0; q < r8(n); ++q) {
+      for (int q = p0; q < p0 + r8(n); ++q) {
         const double hh = h0[q], hhu = hu0[q], hhv = hv0[q];
         H[q] = hh;  // HU, HV are read by the stage-2 update only
         double uu, vv, ww, gg, gr, ee;
@@ -625,9 +643,11 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
       }
     }
     if (j >= ja && j <= jb) {
+      // Over the columns computed (every cell with water lies there).
       double* __restrict gm = B.grm;
+      const int g0 = ps.lo, g1 = ps.hi;
 #pragma omp simd
-      for (int q = 0; q < r8(n); ++q) gm[q] = std::min(gm[q], GR[q]);
+      for (int q = g0; q <= g1; ++q) gm[q] = std::min(gm[q], GR[q]);
       m.row_clip1[size_t(j + 2)] = cl;
       if constexpr (!S2) {
         if (m.fold_deck && j >= m.r0 && j <= m.r1) {
@@ -635,7 +655,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
           // one), as deck_forces_now(): rho max(g_n, 0) h A; a dry cell gives 0.
           double* __restrict fm = m.fcell.data() + g;
           const double rA = m.rho_area;
-          for (int q = a0; q <= a1; ++q) fm[q] = std::max(fm[q], rA * std::max(GR[q], 0.0) * H[q]);
+          for (int q = a0; q <= a1; ++q) fm[q] = std::max(fm[q], rA * std::max(GR[q], 0.0) * H[q]);  // wet cells lie here
         }
       }
     }
@@ -969,8 +989,19 @@ StageOut stage(Impl& m, const Domain& d, const Params& p, const Environment& env
   return so;
 }
 
-// The spare arrays may be non-zero on the spare box; clear what lies outside the new box, so
-// that after the swap the state is zero outside the box it was computed on.
+// After a step the spare holds the state it started from, which is zero outside the active
+// columns of that step (they hold all its water).
+void set_spare_to_active(Impl& m) {
+  for (int j = 0; j < m.ny; ++j) {
+    const bool act = j >= m.r0 && j <= m.r1;
+    m.sp0[size_t(j)] = act ? m.act0[size_t(j)] : 1 << 29;
+    m.sp1[size_t(j)] = act ? m.act1[size_t(j)] : -(1 << 29);
+  }
+}
+
+// The spare arrays may be non-zero on the spare columns of each row; clear what lies outside
+// the active columns of the step, so that after the swap the state is zero outside the cells
+// it was computed on.
 void clear_spare(Impl& m) {
   auto zero = [&](int j, int i0, int i1) {
     if (i1 < i0) return;
@@ -979,31 +1010,58 @@ void clear_spare(Impl& m) {
     std::fill(m.hus.begin() + long(a), m.hus.begin() + long(b), 0.0);
     std::fill(m.hvs.begin() + long(a), m.hvs.begin() + long(b), 0.0);
   };
-  for (int j = m.sr0; j <= m.sr1; ++j) {
-    if (j < m.r0 || j > m.r1) {
-      zero(j, m.sc0, m.sc1);
+  for (int j = 0; j < m.ny; ++j) {
+    const size_t r = size_t(j);
+    const int s0 = m.sp0[r], s1 = m.sp1[r];
+    if (s0 > s1) continue;
+    const bool act = j >= m.r0 && j <= m.r1 && m.act0[r] <= m.act1[r];
+    if (!act) {
+      zero(j, s0, s1);
     } else {
-      zero(j, m.sc0, std::min(m.sc1, m.c0 - 1));
-      zero(j, std::max(m.sc0, m.c1 + 1), m.sc1);
+      zero(j, s0, std::min(s1, m.act0[r] - 1));
+      zero(j, std::max(s0, m.act1[r] + 1), s1);
     }
   }
-  m.sr0 = m.r0, m.sr1 = m.r1, m.sc0 = m.c0, m.sc1 = m.c1;
+  set_spare_to_active(m);
 }
 
-// Wet bounding box and maximum depth of the state by a full scan.
+// Wet columns of every row and maximum depth of the state by a full scan.
 void scan_wet(Impl& m) {
-  m.wj0 = m.ny, m.wj1 = -1, m.wi0 = m.nx, m.wi1 = -1, m.hmax = 0;
+  m.hmax = 0;
   for (int j = 0; j < m.ny; ++j) {
     const double* h = m.h.data() + m.P(0, j);
+    int i0 = 1 << 30, i1 = -1;
     for (int i = 0; i < m.nx; ++i)
       if (h[i] > 0) {
-        m.wj0 = std::min(m.wj0, j), m.wj1 = std::max(m.wj1, j);
-        m.wi0 = std::min(m.wi0, i), m.wi1 = std::max(m.wi1, i);
+        i0 = std::min(i0, i), i1 = i;
         m.hmax = std::max(m.hmax, h[i]);
       }
+    m.row_i0[size_t(j + 2)] = i0, m.row_i1[size_t(j + 2)] = i1;
   }
   m.wet_valid = true;
 }
+
+// Active columns of every row for the next step: the columns within 3 cells (the stencil and
+// the < 2 cells water can travel in a step), in rows within 3, of a cell holding water or of a
+// cell where inflow is possible; and the active box, their bounding box.
+void set_active(Impl& m) {
+  const int ny = m.ny, nx = m.nx;
+  m.r0 = ny, m.r1 = -1, m.c0 = nx, m.c1 = -1;
+  for (int j = 0; j < ny; ++j) {
+    int lo = 1 << 29, hi = -(1 << 29);
+    for (int k = std::max(0, j - 3); k <= std::min(ny - 1, j + 3); ++k) {
+      const size_t r = size_t(k);
+      if (m.row_i1[r + 2] >= 0) lo = std::min(lo, m.row_i0[r + 2]), hi = std::max(hi, m.row_i1[r + 2]);
+      if (m.in1[r] >= 0) lo = std::min(lo, m.in0[r]), hi = std::max(hi, m.in1[r]);
+    }
+    if (hi >= 0) {
+      lo = std::max(0, lo - 3), hi = std::min(nx - 1, hi + 3);
+      m.r0 = std::min(m.r0, j), m.r1 = j, m.c0 = std::min(m.c0, lo), m.c1 = std::max(m.c1, hi);
+    }
+    m.act0[size_t(j)] = lo, m.act1[size_t(j)] = hi;
+  }
+}
+
 
 }  // namespace
 
@@ -1023,7 +1081,8 @@ Solver::Solver(Domain d, Params p, const Environment& env) : d_(std::move(d)), p
   m.panel_of.assign(m.N, -1);
   m.fcell.assign(m.N + 64, 0.0);
   m.rho_area = d_.rho * d_.dx * d_.dy;
-  m.xcol.resize(size_t(m.NX)), m.ycol.resize(size_t(m.NY));
+  // 16 spare column centres: the vector loops read whole vectors past the last column.
+  m.xcol.assign(size_t(m.NX) + 16, 0.0), m.ycol.resize(size_t(m.NY));
   for (int i = -2; i < m.nx + 2; ++i) m.xcol[size_t(i + 2)] = d_.xc(i);
   for (int j = -2; j < m.ny + 2; ++j) m.ycol[size_t(j + 2)] = d_.yc(j);
   double sx = 0, sy = 0, sz = 0;
@@ -1086,7 +1145,9 @@ Solver::Solver(Domain d, Params p, const Environment& env) : d_(std::move(d)), p
   if (cand.size() != d_.faces.size()) throw InternalError("deckflow: boundary faces do not cover the fluid region");
   m.elev.assign(size_t(env.n_edge_points()), 0), m.evx = m.elev, m.evy = m.elev;
   for (auto* a : {&m.row_clip1, &m.row_clip2, &m.row_hmax, &m.row_hsum}) a->assign(size_t(m.NY), 0.0);
-  m.row_i0.assign(size_t(m.NY), 0), m.row_i1.assign(size_t(m.NY), -1);
+  m.row_i0.assign(size_t(m.NY), 1 << 30), m.row_i1.assign(size_t(m.NY), -1);
+  for (auto* a : {&m.act0, &m.sp0, &m.in0}) a->assign(size_t(m.ny), 1 << 29);
+  for (auto* a : {&m.act1, &m.sp1, &m.in1}) a->assign(size_t(m.ny), -(1 << 29));
   m.bufs.resize(size_t(std::max(1, m.nt)));
   for (auto& b : m.bufs) b.init(m.NX);
   m.blk_sx.assign(m.bufs.size(), 0.0), m.blk_sy.assign(m.bufs.size(), 0.0), m.blk_mn.assign(m.bufs.size(), 1e300);
@@ -1173,9 +1234,12 @@ void Solver::advance_to(double T) {
   long steps = 0;
   // Deck-edge faces where the sea may exceed the crest during [t, T] (relative elevation is
   // linear in time between motion samples, so both ends decide), and prescribed inflows.
-  int jin0 = m.ny, jin1 = -1, iin0 = m.nx, iin1 = -1;
+  std::fill(m.in0.begin(), m.in0.end(), 1 << 29), std::fill(m.in1.begin(), m.in1.end(), -1);
+  bool inflow_possible = false;
   auto add_in = [&](const BoundaryFace& f) {
-    jin0 = std::min(jin0, f.j), jin1 = std::max(jin1, f.j), iin0 = std::min(iin0, f.i), iin1 = std::max(iin1, f.i);
+    const size_t r = size_t(f.j);
+    m.in0[r] = std::min(m.in0[r], f.i), m.in1[r] = std::max(m.in1[r], f.i);
+    inflow_possible = true;
   };
   if (env_.n_edge_points() > 0) {
     std::vector<double> ea(m.elev.size()), eb(m.elev.size()), dum(m.elev.size());
@@ -1192,7 +1256,6 @@ void Solver::advance_to(double T) {
     if ((f.kind == FaceKind::inflow && (f.in_h > 0 || f.in_un != 0)) || (f.kind == FaceKind::discharge && f.in_q > 0) ||
         (f.kind == FaceKind::level && f.in_h > 0))
       add_in(f);
-  const bool inflow_possible = jin1 >= 0;
   if (!m.wet_valid) scan_wet(m);
   m.lap(m.timing.other);
   while (t_ < T) {
@@ -1204,21 +1267,17 @@ void Solver::advance_to(double T) {
       std::fill(m.h.begin(), m.h.end(), 0.0);
       std::fill(m.hu.begin(), m.hu.end(), 0.0);
       std::fill(m.hv.begin(), m.hv.end(), 0.0);
-      m.wj1 = -1, m.wi1 = -1, m.hmax = 0;
+      std::fill(m.row_i0.begin(), m.row_i0.end(), 1 << 30), std::fill(m.row_i1.begin(), m.row_i1.end(), -1);
+      m.hmax = 0;
     }
-    // Active box: cells holding water, widened by the stencil and the distance water can
-    // travel in one step (< 1 cell per stage), plus the faces where inflow is possible.
-    int jmin = m.wj0, jmax = m.wj1, imin = m.wi0, imax = m.wi1;
-    if (jmax < 0) jmin = m.ny, imin = m.nx, imax = -1;
-    if (inflow_possible)
-      jmin = std::min(jmin, jin0), jmax = std::max(jmax, jin1), imin = std::min(imin, iin0), imax = std::max(imax, iin1);
-    if (jmax < 0) {  // dry deck and nothing can come in: nothing to compute
+    // Active cells: those holding water or where inflow is possible, widened by the stencil and
+    // the distance water can travel in one step (< 1 cell per stage), row by row.
+    set_active(m);
+    if (m.r1 < 0) {  // dry deck and nothing can come in: nothing to compute
       stats_.skipped_dry = true;
       t_ = T;
       break;
     }
-    m.r0 = std::max(0, jmin - 3), m.r1 = std::min(m.ny - 1, jmax + 3);
-    m.c0 = std::max(0, imin - 3), m.c1 = std::min(m.nx - 1, imax + 3);
     m.lap(m.timing.other);
     StageOut s1 = stage(m, d_, p_, env_, t_, false, 0.0);
     double dt_cap = 1e300;
@@ -1244,15 +1303,11 @@ void Solver::advance_to(double T) {
             p_.max_substeps, t_, T, dt_cap));
     }
     m.h.swap(m.hs), m.hu.swap(m.hus), m.hv.swap(m.hvs);
-    // The old state is zero outside the box (the box holds all its water): so is the spare.
-    m.sr0 = m.r0, m.sr1 = m.r1, m.sc0 = m.c0, m.sc1 = m.c1;
+    // The old state is zero outside the active cells (they hold all its water): so is the spare.
+    // The wet columns of the new state are those of its rows in the box (set by stage 2), rows
+    // outside it stay dry.
+    set_spare_to_active(m);
     if (!std::isfinite(s2.hsum)) throw NumericalFailure(fmt::format("deckflow: depth is not finite at t = {} s", t_));
-    m.wj0 = m.ny, m.wj1 = -1, m.wi0 = m.nx, m.wi1 = -1;
-    for (int j = m.r0; j <= m.r1; ++j)
-      if (m.row_i1[size_t(j + 2)] >= 0) {
-        m.wj0 = std::min(m.wj0, j), m.wj1 = std::max(m.wj1, j);
-        m.wi0 = std::min(m.wi0, m.row_i0[size_t(j + 2)]), m.wi1 = std::max(m.wi1, m.row_i1[size_t(j + 2)]);
-      }
     m.hmax = s2.hmax;
     inflow_ += 0.5 * dt * (s1.in + s2.in);
     outflow_ += 0.5 * dt * (s1.out + s2.out);
@@ -1262,6 +1317,10 @@ void Solver::advance_to(double T) {
     t_ = last ? T : t_ + dt;
     ++total_steps_, ++stats_.substeps;
     m.timing.box_cells += double(m.r1 - m.r0 + 1) * double(m.c1 - m.c0 + 1);
+    for (int j = m.r0; j <= m.r1; ++j) {
+      const int a = std::max(m.act0[size_t(j)], m.fx0[size_t(j)]), b = std::min(m.act1[size_t(j)], m.fx1[size_t(j)]);
+      if (a <= b) m.timing.active_cells += double(b - a + 1);
+    }
     if (++steps > p_.max_substeps)
       throw NumericalFailure(fmt::format(
           "deckflow: CFL limit cannot be met: more than {} sub-steps between t = {} s and {} s (dt = {:.3g} s); "

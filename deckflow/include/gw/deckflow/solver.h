@@ -144,6 +144,7 @@ struct IntervalStats {
 struct Timing {
   double sweep = 0, boundary = 0, loads = 0, other = 0;
   double box_cells = 0;  // cells of the active box summed over accepted sub-steps
+  double active_cells = 0;  // fluid cells inside the active columns of their rows (the cells the sweep updates), summed likewise
 };
 
 class Solver {
