@@ -394,10 +394,13 @@ DeckRunResult run_deck(const DeckModel& deck, const fs::path& motion_file, const
     // stages over the active box.
     const Timing& tm = res.timing;
     const double box = res.substeps > 0 ? tm.box_cells / double(res.substeps) : 0.0;
+    const double act = res.substeps > 0 ? tm.active_cells / double(res.substeps) : 0.0;
     spdlog::info("deckflow: CPU {:.1f} s: sweep {:.1f}, boundary faces {:.1f}, loads {:.1f}, other {:.1f}; mean active box "
-                 "{:.0f} cells ({:.0f} % of the {} x {} grid), {:.3g} M cell stage-updates/s in the sweep",
+                 "{:.0f} cells ({:.0f} % of the {} x {} grid), {:.3g} M cell stage-updates/s in the sweep; {:.0f} cells swept "
+                 "(active columns of the rows' deck spans, {:.0f} % of the box), {:.3g} M swept-cell stage-updates/s",
                  res.run_cpu_s, tm.sweep, tm.boundary, tm.loads, tm.other, box, 100.0 * box / double(dom.nx * dom.ny), dom.nx,
-                 dom.ny, tm.sweep > 0 ? 2.0 * tm.box_cells / tm.sweep * 1e-6 : 0.0);
+                 dom.ny, tm.sweep > 0 ? 2.0 * tm.box_cells / tm.sweep * 1e-6 : 0.0, act, box > 0 ? 100.0 * act / box : 0.0,
+                 tm.sweep > 0 ? 2.0 * tm.active_cells / tm.sweep * 1e-6 : 0.0);
   }
   if (opt.out.empty()) return res;
 
