@@ -4,4 +4,4 @@ gw_add_stage(deckflow)
 # leaves the slope and face loops scalar on AVX2 targets (it vectorises them only with AVX-512
 # masks). No code here reads the floating-point exception flags; every lane computes the same
 # correctly rounded operations as the scalar code, so the results are unchanged.
-set_source_files_properties(src/solver.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+set_source_files_properties(src/solver.cpp src/riemann.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

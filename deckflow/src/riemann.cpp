@@ -127,4 +127,51 @@ double wall_depth(double h, double un, double g) {
   return hs;
 }
 
+void wall_depth_n(int n, const double* h, const double* un, const double* g, double* hs) {
+  // Chunks of 8 states; the iteration runs while any of them has not converged, and a lane
+  // that has keeps its value (the scalar loop's break). Spare lanes hold still water.
+  constexpr int W = 8;
+  for (int k0 = 0; k0 < n; k0 += W) {
+    const int m = std::min(W, n - k0);
+    double H[W], U[W], G[W], C[W], X[W], A[W], R[W];
+#pragma omp simd
+    for (int l = 0; l < W; ++l) {
+      const bool in = l < m;
+      const double hh = in ? h[k0 + l] : 1.0, uu = in ? un[k0 + l] : 0.0, gg = in ? g[k0 + l] : 1.0;
+      const bool wet = hh > 0;
+      const double hp = wet ? hh : 1.0;  // no square root of a negative depth in unused lanes
+      const double c = std::sqrt(gg * hp);
+      const double cs = c + 0.5 * uu;
+      const double rare = cs > 0 ? cs * cs / gg : 0.0;
+      H[l] = hp, U[l] = uu, G[l] = gg, C[l] = c;
+      X[l] = hp + uu * std::sqrt(hp / gg) + 0.25 * uu * uu / gg;
+      A[l] = wet && !(uu <= 0) ? 1.0 : 0.0;
+      R[l] = wet && uu <= 0 ? rare : 0.0;
+    }
+    for (int it = 0; it < 60; ++it) {
+      double any = 0;
+#pragma omp simd reduction(+ : any)
+      for (int l = 0; l < W; ++l) {
+        const double x = X[l], hK = H[l], gg = G[l];
+        // fk(x, hK, cK, g): shock branch for x > hK, rarefaction otherwise.
+        const double gk = std::sqrt(0.5 * gg * (x + hK) / (x * hK));
+        const double fs = (x - hK) * gk, dfs = gk - gg * (x - hK) / (4.0 * gk * x * x);
+        const double cr = std::sqrt(gg * x);
+        const double fr = 2.0 * (cr - C[l]), dfr = gg / cr;
+        const bool shock = x > hK;
+        const double f = shock ? fs : fr, df = shock ? dfs : dfr;
+        double hn = x - (f - U[l]) / df;
+        hn = hn <= hK ? 0.5 * (x + hK) : hn;
+        const bool done = std::abs(hn - x) <= 1e-15 * hn;
+        const bool a = A[l] > 0;
+        X[l] = a ? hn : x;
+        A[l] = a && !done ? 1.0 : 0.0;
+        any += A[l];
+      }
+      if (!(any > 0)) break;
+    }
+    for (int l = 0; l < m; ++l) hs[k0 + l] = h[k0 + l] > 0 && !(un[k0 + l] <= 0) ? X[l] : R[l];
+  }
+}
+
 }  // namespace gw::deckflow

@@ -270,17 +270,16 @@ inline double lim(double a, double b) {
 // problem, u_b + 2c_b towards the dry side (u_b - 2c_b on the other), its tangential velocity
 // u_b. So the last wet cells of a front keep the velocity rising towards the tip, bounded by
 // the front speed, instead of falling to first order there. UN: u is the face-normal
-// component; gb: g_n of b.
+// component; c2: 2 sqrt(g_n h) of b (computed once per cell with its primitives).
 template <bool MC, bool UN>
 [[gnu::always_inline]] inline void slopes(double wa, double wb, double wc, double ea, double eb, double ec,
                                           double ha, double hb, double hc, double ua, double ub, double uc,
-                                          double va, double vb, double vc, double gb, double& se, double& sh,
+                                          double va, double vb, double vc, double c2, double& se, double& sh,
                                           double& su, double& sv) {
   const double o = wb > 0.0 ? 1.0 : 0.0;
   const bool fa = wa >= 0.0, fc = wc >= 0.0, la = wa > 0.0, lc = wc > 0.0;
   se = o * lim<MC>(eb - (fa ? ea : eb), (fc ? ec : eb) - eb);
   sh = o * lim<MC>(hb - (fa ? ha : hb), (fc ? hc : hb) - hb);
-  const double c2 = 2.0 * std::sqrt(std::max(gb, 0.0) * hb);
   const double un = UN ? ub : vb, ut = UN ? vb : ub;
   const double nga = la ? (UN ? ua : va) : un - c2, ngc = lc ? (UN ? uc : vc) : un + c2;
   const double tga = la ? (UN ? va : ua) : ut, tgc = lc ? (UN ? vc : uc) : ut;
@@ -294,7 +293,7 @@ template <bool MC, bool UN>
 // y-slopes, 2 rows of y-face fluxes, one row of x-slopes and x-face fluxes.
 struct RowBuf {
   std::vector<double> mem;
-  double *h[4], *hu[4], *hv[4], *u[4], *v[4], *w[4], *gn[4], *eta[4];
+  double *h[4], *hu[4], *hv[4], *u[4], *v[4], *w[4], *gn[4], *eta[4], *c2[4];
   double *se[2], *sh[2], *su[2], *sv[2];
   double *yfh[2], *yfnL[2], *yfnR[2], *yft[2];
   double *xe, *xh, *xu, *xv, *xfh, *xfnL, *xfnR, *xft;
@@ -305,7 +304,7 @@ struct RowBuf {
     // Rows of a multiple of 8 doubles on 64-byte boundaries; 32 spare entries for the loops
     // rounded up to whole vectors.
     const size_t W = (size_t(width) + 32 + 7) / 8 * 8;
-    mem.assign(61 * W + 8, 0.0);  // slopes stay 0 for first order
+    mem.assign(65 * W + 8, 0.0);  // slopes stay 0 for first order
     double* p = mem.data();
     while (reinterpret_cast<uintptr_t>(p) % 64 != 0) ++p;
     auto take = [&]() {
@@ -315,7 +314,7 @@ struct RowBuf {
     };
     for (int s = 0; s < 4; ++s) {
       h[s] = take(), hu[s] = take(), hv[s] = take(), u[s] = take(), v[s] = take(), w[s] = take(), gn[s] = take(),
-      eta[s] = take();
+      eta[s] = take(), c2[s] = take();
     }
     for (int s = 0; s < 2; ++s) {
       se[s] = take(), sh[s] = take(), su[s] = take(), sv[s] = take();
@@ -351,6 +350,12 @@ struct Solver::Impl {
   std::vector<size_t> bcell;
   std::vector<int> fcol;
   std::vector<double> blen, bq, bm, bt;
+  // Boundary faces' stage state (pass 1 of boundary_faces): carries anything, cell depth,
+  // velocities, g_n, wall-face depth; the batch of wall-face depths to solve.
+  std::vector<uint8_t> bwet;
+  std::vector<double> bh, bu, bv, bg, bws;
+  std::vector<double> wl_h, wl_un, wl_g, wl_gr, wl_hs;
+  std::vector<int> wl_face;
   // Face lists (ascending face index): by cell row (all faces), x-faces by cell row, y-faces
   // by face row + 1 (the y-face between rows jf and jf + 1 is stored at row jf >= -1).
   std::vector<int> crow_s, crow, xrow_s, xrow, yrow_s, yrow;
@@ -420,10 +425,14 @@ void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, 
   if (env.n_edge_points() > 0) env.edge(t, m.elev.data(), m.evx.data(), m.evy.data());
   const Forcing& fc = m.fc;
   bsx = bsy = 0;
+  // Pass 1: the stage state of each face's cell and its primitives; the wall-face depths of the
+  // faces that may need one (walls, bulwarks, flaps, open faces with inflow) are solved together.
+  int nw = 0;
   for (int j = m.r0; j <= m.r1; ++j)
     for (int e = m.crow_s[j]; e < m.crow_s[j + 1]; ++e) {
       const int n = m.crow[e];
       const BoundaryFace& f = d.faces[size_t(n)];
+      m.bwet[size_t(n)] = 0;
       if (f.i < m.act0[size_t(j)] || f.i > m.act1[size_t(j)]) {
         m.bq[size_t(n)] = m.bm[size_t(n)] = m.bt[size_t(n)] = 0.0;
         continue;
@@ -442,13 +451,33 @@ void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, 
       }
       double uu, vv, ww, g, gr, ee;
       primitives(h, hu, hv, m.xcol[size_t(f.i + 2)], m.ycol[size_t(f.j + 2)], m.zb[c], fc, uu, vv, ww, g, gr, ee);
+      const double un = f.side * (f.dir == 0 ? uu : vv);
+      m.bwet[size_t(n)] = 1;
+      m.bh[size_t(n)] = h, m.bu[size_t(n)] = uu, m.bv[size_t(n)] = vv, m.bg[size_t(n)] = g;
+      const bool wall_state = f.kind == FaceKind::wall || (f.kind == FaceKind::open && un < 0) ||
+                              (f.kind == FaceKind::edge && (f.crest > 0 || (f.port > 0 && f.port_non_return)));
+      if (wall_state) {
+        m.wl_h[size_t(nw)] = h, m.wl_un[size_t(nw)] = un, m.wl_g[size_t(nw)] = g, m.wl_face[size_t(nw)] = n;
+        ++nw;
+      }
+    }
+  wall_depth_n(nw, m.wl_h.data(), m.wl_un.data(), m.wl_g.data(), m.wl_hs.data());
+  for (int k = 0; k < nw; ++k) m.bws[size_t(m.wl_face[size_t(k)])] = m.wl_hs[size_t(k)];
+  // Pass 2: the face fluxes, in the same order.
+  for (int j = m.r0; j <= m.r1; ++j)
+    for (int e = m.crow_s[j]; e < m.crow_s[j + 1]; ++e) {
+      const int n = m.crow[e];
+      if (!m.bwet[size_t(n)]) continue;
+      const BoundaryFace& f = d.faces[size_t(n)];
+      const double h = m.bh[size_t(n)], uu = m.bu[size_t(n)], vv = m.bv[size_t(n)], g = m.bg[size_t(n)];
       const double sgn = f.side;
       const double un = sgn * (f.dir == 0 ? uu : vv);
       const double ut = f.dir == 0 ? vv : uu;
+      const double hsw = m.bws[size_t(n)];  // wall_depth(h, un, g) where pass 1 solved it
       double qo = 0, mo = 0, to = 0, hext = 0, uext = std::abs(f.in_un);
       switch (f.kind) {
         case FaceKind::wall: {
-          const double hs = wall_depth(h, un, g);
+          const double hs = hsw;
           mo = 0.5 * g * hs * hs;
           break;
         }
@@ -456,7 +485,7 @@ void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, 
           if (un >= 0) {
             qo = h * un, mo = qo * un + 0.5 * g * h * h, to = qo * ut;
           } else {
-            const double hs = wall_depth(h, un, g);
+            const double hs = hsw;
             mo = 0.5 * g * hs * hs;
           }
           break;
@@ -516,7 +545,7 @@ void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, 
           hext = std::max(0.0, ex);
           qo = r.h * r.u, mo = qo * r.u + 0.5 * g * r.h * r.h, to = qo * (r.from_left ? ut : vt);
           if (b > 0) {  // hydrostatic wall-face pressure on the bulwark below its top
-            const double hs = wall_depth(h, un, g);
+            const double hs = hsw;
             const double mm = std::min(hs, b);
             mo += g * (hs * mm - 0.5 * mm * mm);
           }
@@ -528,7 +557,7 @@ void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, 
             RiemannState r0 = exact_riemann(h, un, std::max(0.0, ex0), 0.0, g);
             double q0 = r0.h * r0.u, m0 = q0 * r0.u + 0.5 * g * r0.h * r0.h, t0 = q0 * (r0.from_left ? ut : vt);
             if (q0 < 0 && f.port_non_return) {
-              const double hs = wall_depth(h, un, g);
+              const double hs = hsw;
               q0 = 0, t0 = 0, m0 = 0.5 * g * hs * hs;
             } else {
               hext = std::max(hext, std::max(0.0, ex0));
@@ -610,6 +639,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict Wt = B.w[s];
     double* __restrict G = B.gn[s];
     double* __restrict E = B.eta[s];
+    double* __restrict C2 = B.c2[s];
     double* __restrict GR = B.gr;
     const double y = m.ycol[size_t(j + 2)];
     double cl = 0;
@@ -628,6 +658,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
         double uu, vv, ww, gg, gr, ee;
         primitives(hh, hhu, hhv, X[q], y, zb[q], f, uu, vv, ww, gg, gr, ee);
         U[q] = uu, V[q] = vv, Wt[q] = fl[q] > 0.0 ? ww : -1.0, G[q] = gg, E[q] = ee;
+        C2[q] = 2.0 * std::sqrt(std::max(gg, 0.0) * hh);
         GR[q] = hh > 0.0 ? gr : 1e300;
       }
     } else {
@@ -639,6 +670,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
         double uu, vv, ww, gg, gr, ee;
         primitives(hh, hhu, hhv, X[q], y, zb[q], f, uu, vv, ww, gg, gr, ee);
         U[q] = uu, V[q] = vv, Wt[q] = fl[q] > 0.0 ? ww : -1.0, G[q] = gg, E[q] = ee;
+        C2[q] = 2.0 * std::sqrt(std::max(gg, 0.0) * hh);
         GR[q] = hh > 0.0 ? gr : 1e300;
       }
     }
@@ -680,7 +712,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     const double* __restrict va = B.v[a];
     const double* __restrict vb = B.v[b];
     const double* __restrict vc = B.v[c];
-    const double* __restrict gb = B.gn[b];
+    const double* __restrict cb = B.c2[b];
     double* __restrict se = B.se[s];
     double* __restrict sh = B.sh[s];
     double* __restrict su = B.su[s];
@@ -688,7 +720,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
 #pragma omp simd
     for (int q = q0; q < q0 + r8(q1 - q0 + 1); ++q) {
       slopes<MC, false>(wa[q], wb[q], wc[q], ea[q], eb[q], ec[q], ha[q], hb[q], hc[q], ua[q], ub[q], uc[q], va[q], vb[q],
-                        vc[q], gb[q], se[q], sh[q], su[q], sv[q]);
+                        vc[q], cb[q], se[q], sh[q], su[q], sv[q]);
     }
     // A cell next to a bed step is first order across it: the surface drop over the step would
     // enter its limiter as a slope, and the reconstructed bed (eta - h) of its faces would rise
@@ -770,6 +802,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     const double* __restrict v = B.v[a];
     const double* __restrict w = B.w[a];
     const double* __restrict g = B.gn[a];
+    const double* __restrict c2 = B.c2[a];
     double* __restrict se = B.xe;
     double* __restrict sh = B.xh;
     double* __restrict su = B.xu;
@@ -778,7 +811,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
 #pragma omp simd
       for (int q = f0; q < f0 + r8(f1 - f0 + 2); ++q) {
         slopes<MC, true>(w[q - 1], w[q], w[q + 1], e[q - 1], e[q], e[q + 1], h[q - 1], h[q], h[q + 1], u[q - 1], u[q],
-                         u[q + 1], v[q - 1], v[q], v[q + 1], g[q], se[q], sh[q], su[q], sv[q]);
+                         u[q + 1], v[q - 1], v[q], v[q + 1], c2[q], se[q], sh[q], su[q], sv[q]);
       }
       for (int e2 = m.sxrow_s[size_t(j)]; e2 < m.sxrow_s[size_t(j + 1)]; ++e2) {  // first order across steps
         const int q = d.step_faces[size_t(m.sxrow[size_t(e2)])].i - off;
@@ -1108,6 +1141,9 @@ Solver::Solver(Domain d, Params p, const Environment& env) : d_(std::move(d)), p
   m.rref = Eigen::Vector3d(sx / nf, sy / nf, sz / nf);
   const size_t nF = d_.faces.size();
   m.bq.assign(nF, 0), m.bm.assign(nF, 0), m.bt.assign(nF, 0);
+  m.bwet.assign(nF, 0);
+  for (auto* a : {&m.bh, &m.bu, &m.bv, &m.bg, &m.bws, &m.wl_h, &m.wl_un, &m.wl_g, &m.wl_gr, &m.wl_hs}) a->assign(nF, 0.0);
+  m.wl_face.assign(nF, 0);
   std::vector<std::vector<int>> crow(size_t(m.ny)), xrow(size_t(m.ny)), yrow(size_t(m.ny) + 1);
   for (size_t n = 0; n < nF; ++n) {
     const BoundaryFace& f = d_.faces[n];
@@ -1357,26 +1393,39 @@ void Solver::deck_forces_now(std::vector<double>& force) const {
 }
 
 namespace {
-// Load of the wall-face state of boundary face n on its panel (N) and its wetted area (m^2).
-inline void wall_face_load(const Impl& m, const Domain& d, const Params& p, const Field& F, size_t n, double& force,
-                           double& wetted) {
+// The state of boundary face n's cell for its wall load: false where the cell is dry (no load),
+// else its depth h, normal velocity towards the face un, raw and clamped g_n.
+inline bool wall_face_state(const Impl& m, const Domain& d, const Params& p, const Field& F, size_t n, double& h,
+                            double& un, double& gnr, double& g) {
   const BoundaryFace& f = d.faces[n];
   const size_t c = m.bcell[n];
-  const double h = m.h[c];
-  force = wetted = 0;
-  if (h <= 0) return;
+  h = m.h[c];
+  if (h <= 0) return false;
   const double uu = h > p.h_min ? m.hu[c] / h : 0, vv = h > p.h_min ? m.hv[c] / h : 0;
   const double gz = F.c0.z() + F.M(2, 0) * m.xcol[size_t(f.i + 2)] + F.M(2, 1) * m.ycol[size_t(f.j + 2)] + F.M(2, 2) * m.zb[c];
-  const double gnr = -gz + 2.0 * (F.omega.x() * vv - F.omega.y() * uu);
-  const double g = std::max(gnr, p.gn_floor);
-  const double un = f.side * (f.dir == 0 ? uu : vv);
-  // The solver's own wall-face state: depth h* of the Riemann problem against the wall.
-  const double hs = wall_depth(h, un, g);
+  gnr = -gz + 2.0 * (F.omega.x() * vv - F.omega.y() * uu);
+  g = std::max(gnr, p.gn_floor);
+  un = f.side * (f.dir == 0 ? uu : vv);
+  return true;
+}
+// Load on face n's panel (N) and its wetted area (m^2) from the wall-face depth hs of its state
+// (the depth h* of the solver's own Riemann problem against the wall).
+inline void wall_face_force(const Impl& m, const Domain& d, size_t n, double hs, double gnr, double& force,
+                            double& wetted) {
+  const BoundaryFace& f = d.faces[n];
   const double mm = std::min(hs, f.crest);
   const double len = m.blen[n];
   const double solid = 1.0 - f.port;  // a freeing port carries no load
   force = d.rho * std::max(gnr, 0.0) * (hs * mm - 0.5 * mm * mm) * len * solid;
   wetted = mm * len * solid;
+}
+// Load of the wall-face state of boundary face n on its panel (N) and its wetted area (m^2).
+inline void wall_face_load(const Impl& m, const Domain& d, const Params& p, const Field& F, size_t n, double& force,
+                           double& wetted) {
+  force = wetted = 0;
+  double h, un, gnr, g;
+  if (!wall_face_state(m, d, p, F, n, h, un, gnr, g)) return;
+  wall_face_force(m, d, n, wall_depth(h, un, g), gnr, force, wetted);
 }
 // Load of bed-step face n on its panel (N) and its wetted area (m^2): the step force fs of
 // lift_over_step on the low side's water, from the cell states as the step flux takes them, with
@@ -1470,15 +1519,26 @@ void Solver::loads_update(int r0, int r1, int c0, int c1, bool deck) {
     std::vector<double>& ww = m.load_ww;
     fw.assign(d_.wall_panels.size(), 0.0);
     ww.assign(d_.wall_panels.size(), 0.0);
+    // As wall_face_load() face by face, with the wall-face depths of the wet faces solved
+    // together; the panel sums are added in the same face order.
+    int nw = 0;
     for (int j = r0; j <= r1; ++j)
       for (int e = m.crow_s[size_t(j)]; e < m.crow_s[size_t(j) + 1]; ++e) {
         const size_t n = size_t(m.crow[size_t(e)]);
         const BoundaryFace& f = d_.faces[n];
         if (f.panel < 0 || f.i < c0 || f.i > c1) continue;
-        double fo, wo;
-        wall_face_load(m, d_, p_, F, n, fo, wo);
-        fw[size_t(f.panel)] += fo, ww[size_t(f.panel)] += wo;
+        double h, un, gnr, g;
+        if (!wall_face_state(m, d_, p_, F, n, h, un, gnr, g)) continue;
+        const size_t k = size_t(nw++);
+        m.wl_h[k] = h, m.wl_un[k] = un, m.wl_g[k] = g, m.wl_gr[k] = gnr, m.wl_face[k] = int(n);
       }
+    wall_depth_n(nw, m.wl_h.data(), m.wl_un.data(), m.wl_g.data(), m.wl_hs.data());
+    for (int k = 0; k < nw; ++k) {
+      const size_t n = size_t(m.wl_face[size_t(k)]);
+      double fo, wo;
+      wall_face_force(m, d_, n, m.wl_hs[size_t(k)], m.wl_gr[size_t(k)], fo, wo);
+      fw[size_t(d_.faces[n].panel)] += fo, ww[size_t(d_.faces[n].panel)] += wo;
+    }
     for (size_t n = 0; n < d_.step_faces.size(); ++n) {
       const StepFace& sf = d_.step_faces[n];
       if (sf.panel < 0 || sf.j < r0 - 1 || sf.j > r1 || sf.i < c0 - 1 || sf.i > c1) continue;  // dry outside the box

@@ -19,4 +19,9 @@ RiemannState exact_riemann(double hL, double uL, double hR, double uR, double g)
 // the Riemann problem (h, un) | (h, -un) has u* = 0 and f(h*) = un.
 double wall_depth(double h, double un, double g);
 
+// wall_depth() of n states at once (h[k], un[k], g[k] -> hs[k]): lane by lane the same
+// operations and iterations as wall_depth(), so the same value bit for bit, vectorised over
+// the states (the boundary faces and wall loads of a step solve a few hundred of them).
+void wall_depth_n(int n, const double* h, const double* un, const double* g, double* hs);
+
 }  // namespace gw::deckflow
