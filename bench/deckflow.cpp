@@ -258,9 +258,10 @@ int main(int argc, char** argv) {
   std::printf("%.0f-s deck run, solver only (the same run without recording, 1 thread): %.2f s wall, %.2f s CPU (goal "
               "<= 5 s for 1800 s), %ld sub-steps: %.1f us per sub-step, active box %.0f cells on average\n",
               duration, es, cpu, subs, 1e6 * es / double(std::max(subs, 1L)), ts.box_cells / double(std::max(subs, 1L)));
-  std::printf("    main-thread CPU s: sweeps %.3f (%.1f M box-cell updates/s), boundary faces %.3f, loads %.3f, step "
-              "control %.3f\n",
-              ts.sweep, ts.box_cells / ts.sweep / 1e6, ts.boundary, ts.loads, ts.other);
+  std::printf("    main-thread CPU s: sweeps %.3f (%.1f M box-cell updates/s; %.0f cells swept on average, the active "
+              "columns of the deck spans: %.1f M swept-cell updates/s), boundary faces %.3f, loads %.3f, step control %.3f\n",
+              ts.sweep, ts.box_cells / ts.sweep / 1e6, ts.active_cells / double(std::max(subs, 1L)),
+              ts.active_cells / ts.sweep / 1e6, ts.boundary, ts.loads, ts.other);
   std::printf("FIGURE %.0f-s CG47-like deck run (solver): %.2f s wall, %.2f s CPU (goal <= 5 s for 1800 s)\n", duration,
               es, cpu);
   const SolverRun r2 = deck_solver_only(deck, motion, 2);

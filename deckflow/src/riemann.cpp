@@ -128,25 +128,39 @@ double wall_depth(double h, double un, double g) {
 }
 
 void wall_depth_n(int n, const double* h, const double* un, const double* g, double* hs) {
-  // Chunks of 8 states; the iteration runs while any of them has not converged, and a lane
-  // that has keeps its value (the scalar loop's break). Spare lanes hold still water.
+  // Dry, still and receding water have closed forms; the states moving towards the wall (a
+  // shock: Newton on f(h*) = un) are gathered in chunks of 8 and iterated together while any of
+  // them has not converged, a lane that has keeping its value (the scalar loop's break). Spare
+  // lanes repeat the first state.
   constexpr int W = 8;
-  for (int k0 = 0; k0 < n; k0 += W) {
-    const int m = std::min(W, n - k0);
-    double H[W], U[W], G[W], C[W], X[W], A[W], R[W];
+  int idx[W];
+  int k = 0;
+  while (k < n) {
+    int m = 0;
+    for (; k < n && m < W; ++k) {
+      const double hh = h[k], uu = un[k], gg = g[k];
+      if (hh <= 0) {
+        hs[k] = 0.0;
+      } else if (uu <= 0) {
+        const double c = std::sqrt(gg * hh);
+        const double cs = c + 0.5 * uu;
+        hs[k] = cs > 0 ? cs * cs / gg : 0.0;
+      } else {
+        idx[m++] = k;
+      }
+    }
+    if (m == 0) continue;
+    double H[W], U[W], G[W], C[W], X[W], A[W];
+    for (int l = 0; l < W; ++l) {
+      const int s = idx[l < m ? l : 0];
+      H[l] = h[s], U[l] = un[s], G[l] = g[s];
+    }
 #pragma omp simd
     for (int l = 0; l < W; ++l) {
-      const bool in = l < m;
-      const double hh = in ? h[k0 + l] : 1.0, uu = in ? un[k0 + l] : 0.0, gg = in ? g[k0 + l] : 1.0;
-      const bool wet = hh > 0;
-      const double hp = wet ? hh : 1.0;  // no square root of a negative depth in unused lanes
-      const double c = std::sqrt(gg * hp);
-      const double cs = c + 0.5 * uu;
-      const double rare = cs > 0 ? cs * cs / gg : 0.0;
-      H[l] = hp, U[l] = uu, G[l] = gg, C[l] = c;
-      X[l] = hp + uu * std::sqrt(hp / gg) + 0.25 * uu * uu / gg;
-      A[l] = wet && !(uu <= 0) ? 1.0 : 0.0;
-      R[l] = wet && uu <= 0 ? rare : 0.0;
+      const double hh = H[l], uu = U[l], gg = G[l];
+      C[l] = std::sqrt(gg * hh);
+      X[l] = hh + uu * std::sqrt(hh / gg) + 0.25 * uu * uu / gg;
+      A[l] = 1.0;
     }
     for (int it = 0; it < 60; ++it) {
       double any = 0;
@@ -170,7 +184,7 @@ void wall_depth_n(int n, const double* h, const double* un, const double* g, dou
       }
       if (!(any > 0)) break;
     }
-    for (int l = 0; l < m; ++l) hs[k0 + l] = h[k0 + l] > 0 && !(un[k0 + l] <= 0) ? X[l] : R[l];
+    for (int l = 0; l < m; ++l) hs[idx[l]] = X[l];
   }
 }
 
