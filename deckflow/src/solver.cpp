@@ -251,9 +251,15 @@ inline void stage1_state(double h0, double hu0, double hv0, double lh, double lh
   hv = moving ? hvn : 0.0;
 }
 
-// Trip counts rounded up to whole 8-lane vectors: the extra lanes work on spare buffer entries
-// and are not used, which is cheaper than the scalar remainder of short rows.
-inline int r8(int n) { return (n + 7) & ~7; }
+// Trip counts rounded up to whole vectors (8 doubles with AVX-512, 4 with AVX2): the extra lanes
+// work on spare buffer entries and are not used, which is cheaper than the scalar remainder of
+// short rows (and a narrower rounding than needed wastes lanes on every short deck row).
+#ifdef __AVX512F__
+constexpr int kLanes = 8;
+#else
+constexpr int kLanes = 4;
+#endif
+inline int rv(int n) { return (n + kLanes - 1) & ~(kLanes - 1); }
 
 template <bool MC>
 inline double lim(double a, double b) {
@@ -649,7 +655,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
       const double* __restrict lhv = m.lhv.data() + g;
       // L(U0) is only set on the updated cells (a = 0 elsewhere: those cells are dry and stay so).
 #pragma omp simd reduction(+ : cl)
-      for (int q = p0; q < p0 + r8(n); ++q) {
+      for (int q = p0; q < p0 + rv(n); ++q) {
         const double a = q >= a0 && q <= a1 ? dtl : 0.0;
         double hh, hhu, hhv, c;
         stage1_state(h0[q], hu0[q], hv0[q], lh[q], lhu[q], lhv[q], fl[q], a, hm, hh, hhu, hhv, c);
@@ -664,7 +670,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     } else {
       (void)hm, (void)dtl, (void)a0, (void)a1;
 #pragma omp simd
-      for (int q = p0; q < p0 + r8(n); ++q) {
+      for (int q = p0; q < p0 + rv(n); ++q) {
         const double hh = h0[q], hhu = hu0[q], hhv = hv0[q];
         H[q] = hh;  // HU, HV are read by the stage-2 update only
         double uu, vv, ww, gg, gr, ee;
@@ -718,7 +724,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict su = B.su[s];
     double* __restrict sv = B.sv[s];
 #pragma omp simd
-    for (int q = q0; q < q0 + r8(q1 - q0 + 1); ++q) {
+    for (int q = q0; q < q0 + rv(q1 - q0 + 1); ++q) {
       slopes<MC, false>(wa[q], wb[q], wc[q], ea[q], eb[q], ec[q], ha[q], hb[q], hc[q], ua[q], ub[q], uc[q], va[q], vb[q],
                         vc[q], cb[q], se[q], sh[q], su[q], sv[q]);
     }
@@ -764,7 +770,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict ft = B.yft[sa];
     double* __restrict sm = B.sm;
 #pragma omp simd
-    for (int q = q0; q < q0 + r8(q1 - q0 + 1); ++q) {
+    for (int q = q0; q < q0 + rv(q1 - q0 + 1); ++q) {
       face_flux(e[q] + 0.5 * se[q], h[q] + 0.5 * sh[q], v[q] + 0.5 * sv[q], u[q] + 0.5 * su[q], h[q],
                 0.5 * (se[q] - sh[q]), er[q] - 0.5 * ser[q], hr[q] - 0.5 * shr[q], vr[q] - 0.5 * svr[q],
                 ur[q] - 0.5 * sur[q], hr[q], -0.5 * (ser[q] - shr[q]), 0.5 * (g[q] + gr[q]), hm, fh[q], fnL[q],
@@ -809,7 +815,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict sv = B.xv;
     if constexpr (MUSCL) {
 #pragma omp simd
-      for (int q = f0; q < f0 + r8(f1 - f0 + 2); ++q) {
+      for (int q = f0; q < f0 + rv(f1 - f0 + 2); ++q) {
         slopes<MC, true>(w[q - 1], w[q], w[q + 1], e[q - 1], e[q], e[q + 1], h[q - 1], h[q], h[q + 1], u[q - 1], u[q],
                          u[q + 1], v[q - 1], v[q], v[q + 1], c2[q], se[q], sh[q], su[q], sv[q]);
       }
@@ -826,7 +832,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict ft = B.xft;
     double* __restrict sm = B.sm;
 #pragma omp simd
-    for (int q = f0; q < f0 + r8(f1 - f0 + 1); ++q) {
+    for (int q = f0; q < f0 + rv(f1 - f0 + 1); ++q) {
       const int r = q + 1;
       face_flux(e[q] + 0.5 * se[q], h[q] + 0.5 * sh[q], u[q] + 0.5 * su[q], v[q] + 0.5 * sv[q], h[q],
                 0.5 * (se[q] - sh[q]), e[r] - 0.5 * se[r], h[r] - 0.5 * sh[r], u[r] - 0.5 * su[r], v[r] - 0.5 * sv[r],
@@ -939,9 +945,9 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     }
   };
 
-  std::fill(B.smx, B.smx + r8(nq) + 8, 0.0);
-  std::fill(B.smy, B.smy + r8(nq) + 8, 0.0);
-  std::fill(B.grm, B.grm + r8(nq) + 8, 1e300);
+  std::fill(B.smx, B.smx + rv(nq) + 8, 0.0);
+  std::fill(B.smy, B.smy + rv(nq) + 8, 0.0);
+  std::fill(B.grm, B.grm + rv(nq) + 8, 1e300);
   for (int j = ja - 2; j <= ja + 1; ++j) prim_row(j);
   if constexpr (MUSCL) slope_y(ja - 1), slope_y(ja);
   face_y(ja - 1);
