@@ -392,6 +392,7 @@ struct Solver::Impl {
   double clk = 0;  // thread CPU time at the last lap
   bool fold_deck = false;  // stage 1 updates the deck load maxima (not on the first sub-step of a call)
   long min_cells = 0;      // Params::min_cells_per_thread
+  bool active_columns = true;  // Params::active_columns
   double rho_area = 0;     // rho dx dy
   void lap(double& acc) {
     const double n = thread_cpu();
@@ -1099,6 +1100,8 @@ void set_active(Impl& m) {
     }
     m.act0[size_t(j)] = lo, m.act1[size_t(j)] = hi;
   }
+  if (!m.active_columns)
+    for (int j = m.r0; j <= m.r1; ++j) m.act0[size_t(j)] = m.c0, m.act1[size_t(j)] = m.c1;
 }
 
 
@@ -1114,6 +1117,7 @@ Solver::Solver(Domain d, Params p, const Environment& env) : d_(std::move(d)), p
   // Small grids run on one thread: fork/join would cost more than the work.
   m.nt = p_.threads > 0 ? p_.threads : (m.N < 16384 ? 1 : gw::default_threads());  // CPUs granted
   m.min_cells = p_.min_cells_per_thread;
+  m.active_columns = p_.active_columns;
   // 64 spare entries: the primitive loops read whole vectors past the end of the last row.
   for (auto* a : {&m.fl, &m.zb, &m.h, &m.hu, &m.hv, &m.hs, &m.hus, &m.hvs, &m.lh, &m.lhu, &m.lhv})
     a->assign(m.N + 64, 0.0);

@@ -107,6 +107,10 @@ struct Params {
   // (a deck box of ~3700 cells gained 1.1x at best and ran 5x slower on a loaded host), so
   // deck runs use one thread and the study runs one case per core.
   long min_cells_per_thread = 16384;
+  // Sweep only the active columns of each row (the cells within 3 of water or of a possible
+  // inflow, row by row); false sweeps the whole active box, their bounding box, as before:
+  // the same result bit for bit (tested), only slower.
+  bool active_columns = true;
 };
 
 // Effective gravity field g_eff(r) = c0 + M r (body axes, r = (x, y, z) of the point) and
