@@ -127,4 +127,65 @@ double wall_depth(double h, double un, double g) {
   return hs;
 }
 
+void wall_depth_n(int n, const double* h, const double* un, const double* g, double* hs) {
+  // Dry, still and receding water have closed forms; the states moving towards the wall (a
+  // shock: Newton on f(h*) = un) are gathered in chunks of 8 and iterated together while any of
+  // them has not converged, a lane that has keeping its value (the scalar loop's break). Spare
+  // lanes repeat the first state.
+  constexpr int W = 8;
+  int idx[W];
+  int k = 0;
+  while (k < n) {
+    int m = 0;
+    for (; k < n && m < W; ++k) {
+      const double hh = h[k], uu = un[k], gg = g[k];
+      if (hh <= 0) {
+        hs[k] = 0.0;
+      } else if (uu <= 0) {
+        const double c = std::sqrt(gg * hh);
+        const double cs = c + 0.5 * uu;
+        hs[k] = cs > 0 ? cs * cs / gg : 0.0;
+      } else {
+        idx[m++] = k;
+      }
+    }
+    if (m == 0) continue;
+    double H[W], U[W], G[W], C[W], X[W], A[W];
+    for (int l = 0; l < W; ++l) {
+      const int s = idx[l < m ? l : 0];
+      H[l] = h[s], U[l] = un[s], G[l] = g[s];
+    }
+#pragma omp simd
+    for (int l = 0; l < W; ++l) {
+      const double hh = H[l], uu = U[l], gg = G[l];
+      C[l] = std::sqrt(gg * hh);
+      X[l] = hh + uu * std::sqrt(hh / gg) + 0.25 * uu * uu / gg;
+      A[l] = 1.0;
+    }
+    for (int it = 0; it < 60; ++it) {
+      double any = 0;
+#pragma omp simd reduction(+ : any)
+      for (int l = 0; l < W; ++l) {
+        const double x = X[l], hK = H[l], gg = G[l];
+        // fk(x, hK, cK, g): shock branch for x > hK, rarefaction otherwise.
+        const double gk = std::sqrt(0.5 * gg * (x + hK) / (x * hK));
+        const double fs = (x - hK) * gk, dfs = gk - gg * (x - hK) / (4.0 * gk * x * x);
+        const double cr = std::sqrt(gg * x);
+        const double fr = 2.0 * (cr - C[l]), dfr = gg / cr;
+        const bool shock = x > hK;
+        const double f = shock ? fs : fr, df = shock ? dfs : dfr;
+        double hn = x - (f - U[l]) / df;
+        hn = hn <= hK ? 0.5 * (x + hK) : hn;
+        const bool done = std::abs(hn - x) <= 1e-15 * hn;
+        const bool a = A[l] > 0;
+        X[l] = a ? hn : x;
+        A[l] = a && !done ? 1.0 : 0.0;
+        any += A[l];
+      }
+      if (!(any > 0)) break;
+    }
+    for (int l = 0; l < m; ++l) hs[idx[l]] = X[l];
+  }
+}
+
 }  // namespace gw::deckflow

@@ -251,9 +251,15 @@ inline void stage1_state(double h0, double hu0, double hv0, double lh, double lh
   hv = moving ? hvn : 0.0;
 }
 
-// Trip counts rounded up to whole 8-lane vectors: the extra lanes work on spare buffer entries
-// and are not used, which is cheaper than the scalar remainder of short rows.
-inline int r8(int n) { return (n + 7) & ~7; }
+// Trip counts rounded up to whole vectors (8 doubles with AVX-512, 4 with AVX2): the extra lanes
+// work on spare buffer entries and are not used, which is cheaper than the scalar remainder of
+// short rows (and a narrower rounding than needed wastes lanes on every short deck row).
+#ifdef __AVX512F__
+constexpr int kLanes = 8;
+#else
+constexpr int kLanes = 4;
+#endif
+inline int rv(int n) { return (n + kLanes - 1) & ~(kLanes - 1); }
 
 template <bool MC>
 inline double lim(double a, double b) {
@@ -270,17 +276,16 @@ inline double lim(double a, double b) {
 // problem, u_b + 2c_b towards the dry side (u_b - 2c_b on the other), its tangential velocity
 // u_b. So the last wet cells of a front keep the velocity rising towards the tip, bounded by
 // the front speed, instead of falling to first order there. UN: u is the face-normal
-// component; gb: g_n of b.
+// component; c2: 2 sqrt(g_n h) of b (computed once per cell with its primitives).
 template <bool MC, bool UN>
 [[gnu::always_inline]] inline void slopes(double wa, double wb, double wc, double ea, double eb, double ec,
                                           double ha, double hb, double hc, double ua, double ub, double uc,
-                                          double va, double vb, double vc, double gb, double& se, double& sh,
+                                          double va, double vb, double vc, double c2, double& se, double& sh,
                                           double& su, double& sv) {
   const double o = wb > 0.0 ? 1.0 : 0.0;
   const bool fa = wa >= 0.0, fc = wc >= 0.0, la = wa > 0.0, lc = wc > 0.0;
   se = o * lim<MC>(eb - (fa ? ea : eb), (fc ? ec : eb) - eb);
   sh = o * lim<MC>(hb - (fa ? ha : hb), (fc ? hc : hb) - hb);
-  const double c2 = 2.0 * std::sqrt(std::max(gb, 0.0) * hb);
   const double un = UN ? ub : vb, ut = UN ? vb : ub;
   const double nga = la ? (UN ? ua : va) : un - c2, ngc = lc ? (UN ? uc : vc) : un + c2;
   const double tga = la ? (UN ? va : ua) : ut, tgc = lc ? (UN ? vc : uc) : ut;
@@ -294,7 +299,7 @@ template <bool MC, bool UN>
 // y-slopes, 2 rows of y-face fluxes, one row of x-slopes and x-face fluxes.
 struct RowBuf {
   std::vector<double> mem;
-  double *h[4], *hu[4], *hv[4], *u[4], *v[4], *w[4], *gn[4], *eta[4];
+  double *h[4], *hu[4], *hv[4], *u[4], *v[4], *w[4], *gn[4], *eta[4], *c2[4];
   double *se[2], *sh[2], *su[2], *sv[2];
   double *yfh[2], *yfnL[2], *yfnR[2], *yft[2];
   double *xe, *xh, *xu, *xv, *xfh, *xfnL, *xfnR, *xft;
@@ -305,7 +310,7 @@ struct RowBuf {
     // Rows of a multiple of 8 doubles on 64-byte boundaries; 32 spare entries for the loops
     // rounded up to whole vectors.
     const size_t W = (size_t(width) + 32 + 7) / 8 * 8;
-    mem.assign(61 * W + 8, 0.0);  // slopes stay 0 for first order
+    mem.assign(65 * W + 8, 0.0);  // slopes stay 0 for first order
     double* p = mem.data();
     while (reinterpret_cast<uintptr_t>(p) % 64 != 0) ++p;
     auto take = [&]() {
@@ -315,7 +320,7 @@ struct RowBuf {
     };
     for (int s = 0; s < 4; ++s) {
       h[s] = take(), hu[s] = take(), hv[s] = take(), u[s] = take(), v[s] = take(), w[s] = take(), gn[s] = take(),
-      eta[s] = take();
+      eta[s] = take(), c2[s] = take();
     }
     for (int s = 0; s < 2; ++s) {
       se[s] = take(), sh[s] = take(), su[s] = take(), sv[s] = take();
@@ -351,13 +356,24 @@ struct Solver::Impl {
   std::vector<size_t> bcell;
   std::vector<int> fcol;
   std::vector<double> blen, bq, bm, bt;
+  // Boundary faces' stage state (pass 1 of boundary_faces): carries anything, cell depth,
+  // velocities, g_n, wall-face depth; the batch of wall-face depths to solve.
+  std::vector<uint8_t> bwet;
+  std::vector<double> bh, bu, bv, bg, bws;
+  std::vector<double> wl_h, wl_un, wl_g, wl_gr, wl_hs;
+  std::vector<int> wl_face;
   // Face lists (ascending face index): by cell row (all faces), x-faces by cell row, y-faces
   // by face row + 1 (the y-face between rows jf and jf + 1 is stored at row jf >= -1).
   std::vector<int> crow_s, crow, xrow_s, xrow, yrow_s, yrow;
   // Step faces (Domain::step_faces): x-faces by cell row, y-faces by face row + 1 (as yrow).
   std::vector<int> sxrow_s, sxrow, syrow_s, syrow;
   std::vector<double> row_clip1, row_clip2, row_hmax, row_hsum;
-  std::vector<int> row_i0, row_i1;
+  std::vector<int> row_i0, row_i1;  // wet columns of each padded row of the state (i0 > i1: dry)
+  // Active columns of each row in the step (act0 > act1: none), computed from the wet columns
+  // and the possible inflow cells of the rows around it; the columns of each row where the
+  // spare arrays may be non-zero; the cells of each row where inflow is possible in the
+  // current advance_to() call.
+  std::vector<int> act0, act1, sp0, sp1, in0, in1;
   std::vector<int> fx0, fx1;  // first and last fluid column of each row (fx0 > fx1: none)
   std::vector<double> blk_sx, blk_sy, blk_mn;
   std::vector<double> elev, evx, evy;
@@ -367,17 +383,16 @@ struct Solver::Impl {
   Eigen::Vector3d rref = Eigen::Vector3d::Zero();
   Field F;
   Forcing fc;
-  // Active box of the step (cells), the box where the spare arrays may be non-zero, and the
-  // wet box of the state (valid after a step; set_state invalidates it).
+  // Active box of the step (cells: the bounding box of the active columns), and whether the wet
+  // columns (row_i0, row_i1) and hmax describe the state (set_state invalidates them).
   int r0 = 0, r1 = -1, c0 = 0, c1 = -1;
-  int sr0 = 0, sr1 = -1, sc0 = 0, sc1 = -1;
   bool wet_valid = false;
-  int wj0 = 0, wj1 = -1, wi0 = 0, wi1 = -1;
   double hmax = 0;
   Timing timing;
   double clk = 0;  // thread CPU time at the last lap
   bool fold_deck = false;  // stage 1 updates the deck load maxima (not on the first sub-step of a call)
   long min_cells = 0;      // Params::min_cells_per_thread
+  bool active_columns = true;  // Params::active_columns
   double rho_area = 0;     // rho dx dy
   void lap(double& acc) {
     const double n = thread_cpu();
@@ -408,18 +423,27 @@ void set_forcing(Impl& m, const Params& p, const Environment& env, double t) {
   f.hmin = p.h_min, f.gfloor = p.gn_floor;
 }
 
-// Boundary faces of the active box (exact Riemann solutions) on the stage state: U0, or
-// (stage 2) U1 formed from U0 and L(U0) exactly as the sweep forms it. Fixed order.
+// Boundary faces of the active cells (exact Riemann solutions) on the stage state: U0, or
+// (stage 2) U1 formed from U0 and L(U0) exactly as the sweep forms it. Fixed order. A face of a
+// cell outside its row's active columns carries nothing (the cell is dry and the sea cannot
+// reach it in this motion step).
 void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, bool s2, double dt, StageOut& so,
                     double& bsx, double& bsy) {
   if (env.n_edge_points() > 0) env.edge(t, m.elev.data(), m.evx.data(), m.evy.data());
   const Forcing& fc = m.fc;
   bsx = bsy = 0;
+  // Pass 1: the stage state of each face's cell and its primitives; the wall-face depths of the
+  // faces that may need one (walls, bulwarks, flaps, open faces with inflow) are solved together.
+  int nw = 0;
   for (int j = m.r0; j <= m.r1; ++j)
     for (int e = m.crow_s[j]; e < m.crow_s[j + 1]; ++e) {
       const int n = m.crow[e];
       const BoundaryFace& f = d.faces[size_t(n)];
-      if (f.i < m.c0 || f.i > m.c1) continue;
+      m.bwet[size_t(n)] = 0;
+      if (f.i < m.act0[size_t(j)] || f.i > m.act1[size_t(j)]) {
+        m.bq[size_t(n)] = m.bm[size_t(n)] = m.bt[size_t(n)] = 0.0;
+        continue;
+      }
       const size_t c = m.bcell[size_t(n)];
       double h = m.h[c], hu = m.hu[c], hv = m.hv[c], cl;
       if (s2) stage1_state(m.h[c], m.hu[c], m.hv[c], m.lh[c], m.lhu[c], m.lhv[c], m.fl[c], dt, fc.hmin, h, hu, hv, cl);
@@ -434,13 +458,33 @@ void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, 
       }
       double uu, vv, ww, g, gr, ee;
       primitives(h, hu, hv, m.xcol[size_t(f.i + 2)], m.ycol[size_t(f.j + 2)], m.zb[c], fc, uu, vv, ww, g, gr, ee);
+      const double un = f.side * (f.dir == 0 ? uu : vv);
+      m.bwet[size_t(n)] = 1;
+      m.bh[size_t(n)] = h, m.bu[size_t(n)] = uu, m.bv[size_t(n)] = vv, m.bg[size_t(n)] = g;
+      const bool wall_state = f.kind == FaceKind::wall || (f.kind == FaceKind::open && un < 0) ||
+                              (f.kind == FaceKind::edge && (f.crest > 0 || (f.port > 0 && f.port_non_return)));
+      if (wall_state) {
+        m.wl_h[size_t(nw)] = h, m.wl_un[size_t(nw)] = un, m.wl_g[size_t(nw)] = g, m.wl_face[size_t(nw)] = n;
+        ++nw;
+      }
+    }
+  wall_depth_n(nw, m.wl_h.data(), m.wl_un.data(), m.wl_g.data(), m.wl_hs.data());
+  for (int k = 0; k < nw; ++k) m.bws[size_t(m.wl_face[size_t(k)])] = m.wl_hs[size_t(k)];
+  // Pass 2: the face fluxes, in the same order.
+  for (int j = m.r0; j <= m.r1; ++j)
+    for (int e = m.crow_s[j]; e < m.crow_s[j + 1]; ++e) {
+      const int n = m.crow[e];
+      if (!m.bwet[size_t(n)]) continue;
+      const BoundaryFace& f = d.faces[size_t(n)];
+      const double h = m.bh[size_t(n)], uu = m.bu[size_t(n)], vv = m.bv[size_t(n)], g = m.bg[size_t(n)];
       const double sgn = f.side;
       const double un = sgn * (f.dir == 0 ? uu : vv);
       const double ut = f.dir == 0 ? vv : uu;
+      const double hsw = m.bws[size_t(n)];  // wall_depth(h, un, g) where pass 1 solved it
       double qo = 0, mo = 0, to = 0, hext = 0, uext = std::abs(f.in_un);
       switch (f.kind) {
         case FaceKind::wall: {
-          const double hs = wall_depth(h, un, g);
+          const double hs = hsw;
           mo = 0.5 * g * hs * hs;
           break;
         }
@@ -448,7 +492,7 @@ void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, 
           if (un >= 0) {
             qo = h * un, mo = qo * un + 0.5 * g * h * h, to = qo * ut;
           } else {
-            const double hs = wall_depth(h, un, g);
+            const double hs = hsw;
             mo = 0.5 * g * hs * hs;
           }
           break;
@@ -508,7 +552,7 @@ void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, 
           hext = std::max(0.0, ex);
           qo = r.h * r.u, mo = qo * r.u + 0.5 * g * r.h * r.h, to = qo * (r.from_left ? ut : vt);
           if (b > 0) {  // hydrostatic wall-face pressure on the bulwark below its top
-            const double hs = wall_depth(h, un, g);
+            const double hs = hsw;
             const double mm = std::min(hs, b);
             mo += g * (hs * mm - 0.5 * mm * mm);
           }
@@ -520,7 +564,7 @@ void boundary_faces(Impl& m, const Domain& d, const Environment& env, double t, 
             RiemannState r0 = exact_riemann(h, un, std::max(0.0, ex0), 0.0, g);
             double q0 = r0.h * r0.u, m0 = q0 * r0.u + 0.5 * g * r0.h * r0.h, t0 = q0 * (r0.from_left ? ut : vt);
             if (q0 < 0 && f.port_non_return) {
-              const double hs = wall_depth(h, un, g);
+              const double hs = hsw;
               q0 = 0, t0 = 0, m0 = 0.5 * g * hs * hs;
             } else {
               hext = std::max(hext, std::max(0.0, ex0));
@@ -556,26 +600,36 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
   const int qa = 2, qb = nq - 3;    // the box columns
   const double idx = 1.0 / d.dx, idy = 1.0 / d.dy;
   const double* __restrict xc = m.xcol.data() + (off + 2);
-  // The cells of row j that are updated: its fluid columns inside the box (buffer columns lo..hi,
-  // empty when lo > hi). The slopes, faces and updates of a row run over these ranges and their
-  // unions with the neighbouring rows' only: outside them every cell is solid (h = 0, masked), so
-  // the result is the same as sweeping the whole box (bit for bit; 3-4 % faster on the
-  // benchmark bow deck, more where the box spans a narrowing bow).
+  // The cells of row j that are updated: its fluid columns inside its active columns (buffer
+  // columns lo..hi, empty when lo > hi). The slopes, faces and updates of a row run over these
+  // ranges and their unions with the neighbouring rows' only: outside them every cell is solid,
+  // or dry with dry cells all around (h = 0, no flux through any of its faces, no source), so
+  // the result is the same as sweeping the whole box (bit for bit).
   struct Span {
     int lo, hi;
   };
   auto span = [&](int j) {
     if (j < m.r0 || j > m.r1) return Span{1 << 29, -(1 << 29)};
-    return Span{std::max(m.c0, m.fx0[size_t(j)]) - off, std::min(m.c1, m.fx1[size_t(j)]) - off};
+    return Span{std::max(m.act0[size_t(j)], m.fx0[size_t(j)]) - off, std::min(m.act1[size_t(j)], m.fx1[size_t(j)]) - off};
   };
   auto hull = [](Span a, Span b) { return Span{std::min(a.lo, b.lo), std::max(a.hi, b.hi)}; };
+  // The columns whose primitives row j must hold: its own cells with their x-stencil (2 each
+  // side), and the cells of the rows within 2 (their y-slopes and y-faces read row j).
+  auto prim_span = [&](int j) {
+    Span s = span(j);
+    if (s.lo <= s.hi) s.lo -= 2, s.hi += 2;
+    for (int k : {j - 2, j - 1, j + 1, j + 2}) s = hull(s, span(k));
+    return Span{std::max(s.lo, 0), std::min(s.hi, nq - 1)};
+  };
 
   // Each lambda copies the scalars it uses: a captured reference inside the loop stops the
   // vectoriser ("no vectype"), and then sqrt and the divisions run scalar.
   auto prim_row = [&](int j) {
     const Forcing f = fc;
     const double hm = hmin, dtl = dt;
-    const int n = nq, a0 = qa, a1 = qb;
+    const Span ps = prim_span(j), us = span(j);
+    // From a whole vector below the first column (aligned loads; the extra lanes are not used).
+    const int p0 = ps.lo & ~7, n = ps.hi - p0 + 1, a0 = us.lo, a1 = us.hi;
     const int s = (j + 8) & 3;
     const double* __restrict X = xc;
     const size_t g = m.P(off, j);
@@ -592,6 +646,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict Wt = B.w[s];
     double* __restrict G = B.gn[s];
     double* __restrict E = B.eta[s];
+    double* __restrict C2 = B.c2[s];
     double* __restrict GR = B.gr;
     const double y = m.ycol[size_t(j + 2)];
     double cl = 0;
@@ -599,10 +654,10 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
       const double* __restrict lh = m.lh.data() + g;
       const double* __restrict lhu = m.lhu.data() + g;
       const double* __restrict lhv = m.lhv.data() + g;
-      const bool rowin = j >= m.r0 && j <= m.r1;
+      // L(U0) is only set on the updated cells (a = 0 elsewhere: those cells are dry and stay so).
 #pragma omp simd reduction(+ : cl)
-      for (int q = 0; q < r8(n); ++q) {
-        const double a = rowin && q >= a0 && q <= a1 ? dtl : 0.0;
+      for (int q = p0; q < p0 + rv(n); ++q) {
+        const double a = q >= a0 && q <= a1 ? dtl : 0.0;
         double hh, hhu, hhv, c;
         stage1_state(h0[q], hu0[q], hv0[q], lh[q], lhu[q], lhv[q], fl[q], a, hm, hh, hhu, hhv, c);
         cl += c;
@@ -610,24 +665,28 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
         double uu, vv, ww, gg, gr, ee;
         primitives(hh, hhu, hhv, X[q], y, zb[q], f, uu, vv, ww, gg, gr, ee);
         U[q] = uu, V[q] = vv, Wt[q] = fl[q] > 0.0 ? ww : -1.0, G[q] = gg, E[q] = ee;
+        C2[q] = 2.0 * std::sqrt(std::max(gg, 0.0) * hh);
         GR[q] = hh > 0.0 ? gr : 1e300;
       }
     } else {
       (void)hm, (void)dtl, (void)a0, (void)a1;
 #pragma omp simd
-      for (int q = 0; q < r8(n); ++q) {
+      for (int q = p0; q < p0 + rv(n); ++q) {
         const double hh = h0[q], hhu = hu0[q], hhv = hv0[q];
         H[q] = hh;  // HU, HV are read by the stage-2 update only
         double uu, vv, ww, gg, gr, ee;
         primitives(hh, hhu, hhv, X[q], y, zb[q], f, uu, vv, ww, gg, gr, ee);
         U[q] = uu, V[q] = vv, Wt[q] = fl[q] > 0.0 ? ww : -1.0, G[q] = gg, E[q] = ee;
+        C2[q] = 2.0 * std::sqrt(std::max(gg, 0.0) * hh);
         GR[q] = hh > 0.0 ? gr : 1e300;
       }
     }
     if (j >= ja && j <= jb) {
+      // Over the columns computed (every cell with water lies there).
       double* __restrict gm = B.grm;
+      const int g0 = ps.lo, g1 = ps.hi;
 #pragma omp simd
-      for (int q = 0; q < r8(n); ++q) gm[q] = std::min(gm[q], GR[q]);
+      for (int q = g0; q <= g1; ++q) gm[q] = std::min(gm[q], GR[q]);
       m.row_clip1[size_t(j + 2)] = cl;
       if constexpr (!S2) {
         if (m.fold_deck && j >= m.r0 && j <= m.r1) {
@@ -635,7 +694,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
           // one), as deck_forces_now(): rho max(g_n, 0) h A; a dry cell gives 0.
           double* __restrict fm = m.fcell.data() + g;
           const double rA = m.rho_area;
-          for (int q = a0; q <= a1; ++q) fm[q] = std::max(fm[q], rA * std::max(GR[q], 0.0) * H[q]);
+          for (int q = a0; q <= a1; ++q) fm[q] = std::max(fm[q], rA * std::max(GR[q], 0.0) * H[q]);  // wet cells lie here
         }
       }
     }
@@ -660,15 +719,15 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     const double* __restrict va = B.v[a];
     const double* __restrict vb = B.v[b];
     const double* __restrict vc = B.v[c];
-    const double* __restrict gb = B.gn[b];
+    const double* __restrict cb = B.c2[b];
     double* __restrict se = B.se[s];
     double* __restrict sh = B.sh[s];
     double* __restrict su = B.su[s];
     double* __restrict sv = B.sv[s];
 #pragma omp simd
-    for (int q = q0; q < q0 + r8(q1 - q0 + 1); ++q) {
+    for (int q = q0; q < q0 + rv(q1 - q0 + 1); ++q) {
       slopes<MC, false>(wa[q], wb[q], wc[q], ea[q], eb[q], ec[q], ha[q], hb[q], hc[q], ua[q], ub[q], uc[q], va[q], vb[q],
-                        vc[q], gb[q], se[q], sh[q], su[q], sv[q]);
+                        vc[q], cb[q], se[q], sh[q], su[q], sv[q]);
     }
     // A cell next to a bed step is first order across it: the surface drop over the step would
     // enter its limiter as a slope, and the reconstructed bed (eta - h) of its faces would rise
@@ -712,7 +771,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict ft = B.yft[sa];
     double* __restrict sm = B.sm;
 #pragma omp simd
-    for (int q = q0; q < q0 + r8(q1 - q0 + 1); ++q) {
+    for (int q = q0; q < q0 + rv(q1 - q0 + 1); ++q) {
       face_flux(e[q] + 0.5 * se[q], h[q] + 0.5 * sh[q], v[q] + 0.5 * sv[q], u[q] + 0.5 * su[q], h[q],
                 0.5 * (se[q] - sh[q]), er[q] - 0.5 * ser[q], hr[q] - 0.5 * shr[q], vr[q] - 0.5 * svr[q],
                 ur[q] - 0.5 * sur[q], hr[q], -0.5 * (ser[q] - shr[q]), 0.5 * (g[q] + gr[q]), hm, fh[q], fnL[q],
@@ -750,15 +809,16 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     const double* __restrict v = B.v[a];
     const double* __restrict w = B.w[a];
     const double* __restrict g = B.gn[a];
+    const double* __restrict c2 = B.c2[a];
     double* __restrict se = B.xe;
     double* __restrict sh = B.xh;
     double* __restrict su = B.xu;
     double* __restrict sv = B.xv;
     if constexpr (MUSCL) {
 #pragma omp simd
-      for (int q = f0; q < f0 + r8(f1 - f0 + 2); ++q) {
+      for (int q = f0; q < f0 + rv(f1 - f0 + 2); ++q) {
         slopes<MC, true>(w[q - 1], w[q], w[q + 1], e[q - 1], e[q], e[q + 1], h[q - 1], h[q], h[q + 1], u[q - 1], u[q],
-                         u[q + 1], v[q - 1], v[q], v[q + 1], g[q], se[q], sh[q], su[q], sv[q]);
+                         u[q + 1], v[q - 1], v[q], v[q + 1], c2[q], se[q], sh[q], su[q], sv[q]);
       }
       for (int e2 = m.sxrow_s[size_t(j)]; e2 < m.sxrow_s[size_t(j + 1)]; ++e2) {  // first order across steps
         const int q = d.step_faces[size_t(m.sxrow[size_t(e2)])].i - off;
@@ -773,7 +833,7 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     double* __restrict ft = B.xft;
     double* __restrict sm = B.sm;
 #pragma omp simd
-    for (int q = f0; q < f0 + r8(f1 - f0 + 1); ++q) {
+    for (int q = f0; q < f0 + rv(f1 - f0 + 1); ++q) {
       const int r = q + 1;
       face_flux(e[q] + 0.5 * se[q], h[q] + 0.5 * sh[q], u[q] + 0.5 * su[q], v[q] + 0.5 * sv[q], h[q],
                 0.5 * (se[q] - sh[q]), e[r] - 0.5 * se[r], h[r] - 0.5 * sh[r], u[r] - 0.5 * su[r], v[r] - 0.5 * sv[r],
@@ -886,9 +946,9 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
     }
   };
 
-  std::fill(B.smx, B.smx + r8(nq) + 8, 0.0);
-  std::fill(B.smy, B.smy + r8(nq) + 8, 0.0);
-  std::fill(B.grm, B.grm + r8(nq) + 8, 1e300);
+  std::fill(B.smx, B.smx + rv(nq) + 8, 0.0);
+  std::fill(B.smy, B.smy + rv(nq) + 8, 0.0);
+  std::fill(B.grm, B.grm + rv(nq) + 8, 1e300);
   for (int j = ja - 2; j <= ja + 1; ++j) prim_row(j);
   if constexpr (MUSCL) slope_y(ja - 1), slope_y(ja);
   face_y(ja - 1);
@@ -969,8 +1029,19 @@ StageOut stage(Impl& m, const Domain& d, const Params& p, const Environment& env
   return so;
 }
 
-// The spare arrays may be non-zero on the spare box; clear what lies outside the new box, so
-// that after the swap the state is zero outside the box it was computed on.
+// After a step the spare holds the state it started from, which is zero outside the active
+// columns of that step (they hold all its water).
+void set_spare_to_active(Impl& m) {
+  for (int j = 0; j < m.ny; ++j) {
+    const bool act = j >= m.r0 && j <= m.r1;
+    m.sp0[size_t(j)] = act ? m.act0[size_t(j)] : 1 << 29;
+    m.sp1[size_t(j)] = act ? m.act1[size_t(j)] : -(1 << 29);
+  }
+}
+
+// The spare arrays may be non-zero on the spare columns of each row; clear what lies outside
+// the active columns of the step, so that after the swap the state is zero outside the cells
+// it was computed on.
 void clear_spare(Impl& m) {
   auto zero = [&](int j, int i0, int i1) {
     if (i1 < i0) return;
@@ -979,31 +1050,60 @@ void clear_spare(Impl& m) {
     std::fill(m.hus.begin() + long(a), m.hus.begin() + long(b), 0.0);
     std::fill(m.hvs.begin() + long(a), m.hvs.begin() + long(b), 0.0);
   };
-  for (int j = m.sr0; j <= m.sr1; ++j) {
-    if (j < m.r0 || j > m.r1) {
-      zero(j, m.sc0, m.sc1);
+  for (int j = 0; j < m.ny; ++j) {
+    const size_t r = size_t(j);
+    const int s0 = m.sp0[r], s1 = m.sp1[r];
+    if (s0 > s1) continue;
+    const bool act = j >= m.r0 && j <= m.r1 && m.act0[r] <= m.act1[r];
+    if (!act) {
+      zero(j, s0, s1);
     } else {
-      zero(j, m.sc0, std::min(m.sc1, m.c0 - 1));
-      zero(j, std::max(m.sc0, m.c1 + 1), m.sc1);
+      zero(j, s0, std::min(s1, m.act0[r] - 1));
+      zero(j, std::max(s0, m.act1[r] + 1), s1);
     }
   }
-  m.sr0 = m.r0, m.sr1 = m.r1, m.sc0 = m.c0, m.sc1 = m.c1;
+  set_spare_to_active(m);
 }
 
-// Wet bounding box and maximum depth of the state by a full scan.
+// Wet columns of every row and maximum depth of the state by a full scan.
 void scan_wet(Impl& m) {
-  m.wj0 = m.ny, m.wj1 = -1, m.wi0 = m.nx, m.wi1 = -1, m.hmax = 0;
+  m.hmax = 0;
   for (int j = 0; j < m.ny; ++j) {
     const double* h = m.h.data() + m.P(0, j);
+    int i0 = 1 << 30, i1 = -1;
     for (int i = 0; i < m.nx; ++i)
       if (h[i] > 0) {
-        m.wj0 = std::min(m.wj0, j), m.wj1 = std::max(m.wj1, j);
-        m.wi0 = std::min(m.wi0, i), m.wi1 = std::max(m.wi1, i);
+        i0 = std::min(i0, i), i1 = i;
         m.hmax = std::max(m.hmax, h[i]);
       }
+    m.row_i0[size_t(j + 2)] = i0, m.row_i1[size_t(j + 2)] = i1;
   }
   m.wet_valid = true;
 }
+
+// Active columns of every row for the next step: the columns within 3 cells (the stencil and
+// the < 2 cells water can travel in a step), in rows within 3, of a cell holding water or of a
+// cell where inflow is possible; and the active box, their bounding box.
+void set_active(Impl& m) {
+  const int ny = m.ny, nx = m.nx;
+  m.r0 = ny, m.r1 = -1, m.c0 = nx, m.c1 = -1;
+  for (int j = 0; j < ny; ++j) {
+    int lo = 1 << 29, hi = -(1 << 29);
+    for (int k = std::max(0, j - 3); k <= std::min(ny - 1, j + 3); ++k) {
+      const size_t r = size_t(k);
+      if (m.row_i1[r + 2] >= 0) lo = std::min(lo, m.row_i0[r + 2]), hi = std::max(hi, m.row_i1[r + 2]);
+      if (m.in1[r] >= 0) lo = std::min(lo, m.in0[r]), hi = std::max(hi, m.in1[r]);
+    }
+    if (hi >= 0) {
+      lo = std::max(0, lo - 3), hi = std::min(nx - 1, hi + 3);
+      m.r0 = std::min(m.r0, j), m.r1 = j, m.c0 = std::min(m.c0, lo), m.c1 = std::max(m.c1, hi);
+    }
+    m.act0[size_t(j)] = lo, m.act1[size_t(j)] = hi;
+  }
+  if (!m.active_columns)
+    for (int j = m.r0; j <= m.r1; ++j) m.act0[size_t(j)] = m.c0, m.act1[size_t(j)] = m.c1;
+}
+
 
 }  // namespace
 
@@ -1017,13 +1117,15 @@ Solver::Solver(Domain d, Params p, const Environment& env) : d_(std::move(d)), p
   // Small grids run on one thread: fork/join would cost more than the work.
   m.nt = p_.threads > 0 ? p_.threads : (m.N < 16384 ? 1 : gw::default_threads());  // CPUs granted
   m.min_cells = p_.min_cells_per_thread;
+  m.active_columns = p_.active_columns;
   // 64 spare entries: the primitive loops read whole vectors past the end of the last row.
   for (auto* a : {&m.fl, &m.zb, &m.h, &m.hu, &m.hv, &m.hs, &m.hus, &m.hvs, &m.lh, &m.lhu, &m.lhv})
     a->assign(m.N + 64, 0.0);
   m.panel_of.assign(m.N, -1);
   m.fcell.assign(m.N + 64, 0.0);
   m.rho_area = d_.rho * d_.dx * d_.dy;
-  m.xcol.resize(size_t(m.NX)), m.ycol.resize(size_t(m.NY));
+  // 16 spare column centres: the vector loops read whole vectors past the last column.
+  m.xcol.assign(size_t(m.NX) + 16, 0.0), m.ycol.resize(size_t(m.NY));
   for (int i = -2; i < m.nx + 2; ++i) m.xcol[size_t(i + 2)] = d_.xc(i);
   for (int j = -2; j < m.ny + 2; ++j) m.ycol[size_t(j + 2)] = d_.yc(j);
   double sx = 0, sy = 0, sz = 0;
@@ -1049,6 +1151,9 @@ Solver::Solver(Domain d, Params p, const Environment& env) : d_(std::move(d)), p
   m.rref = Eigen::Vector3d(sx / nf, sy / nf, sz / nf);
   const size_t nF = d_.faces.size();
   m.bq.assign(nF, 0), m.bm.assign(nF, 0), m.bt.assign(nF, 0);
+  m.bwet.assign(nF, 0);
+  for (auto* a : {&m.bh, &m.bu, &m.bv, &m.bg, &m.bws, &m.wl_h, &m.wl_un, &m.wl_g, &m.wl_gr, &m.wl_hs}) a->assign(nF, 0.0);
+  m.wl_face.assign(nF, 0);
   std::vector<std::vector<int>> crow(size_t(m.ny)), xrow(size_t(m.ny)), yrow(size_t(m.ny) + 1);
   for (size_t n = 0; n < nF; ++n) {
     const BoundaryFace& f = d_.faces[n];
@@ -1086,7 +1191,9 @@ Solver::Solver(Domain d, Params p, const Environment& env) : d_(std::move(d)), p
   if (cand.size() != d_.faces.size()) throw InternalError("deckflow: boundary faces do not cover the fluid region");
   m.elev.assign(size_t(env.n_edge_points()), 0), m.evx = m.elev, m.evy = m.elev;
   for (auto* a : {&m.row_clip1, &m.row_clip2, &m.row_hmax, &m.row_hsum}) a->assign(size_t(m.NY), 0.0);
-  m.row_i0.assign(size_t(m.NY), 0), m.row_i1.assign(size_t(m.NY), -1);
+  m.row_i0.assign(size_t(m.NY), 1 << 30), m.row_i1.assign(size_t(m.NY), -1);
+  for (auto* a : {&m.act0, &m.sp0, &m.in0}) a->assign(size_t(m.ny), 1 << 29);
+  for (auto* a : {&m.act1, &m.sp1, &m.in1}) a->assign(size_t(m.ny), -(1 << 29));
   m.bufs.resize(size_t(std::max(1, m.nt)));
   for (auto& b : m.bufs) b.init(m.NX);
   m.blk_sx.assign(m.bufs.size(), 0.0), m.blk_sy.assign(m.bufs.size(), 0.0), m.blk_mn.assign(m.bufs.size(), 1e300);
@@ -1173,9 +1280,12 @@ void Solver::advance_to(double T) {
   long steps = 0;
   // Deck-edge faces where the sea may exceed the crest during [t, T] (relative elevation is
   // linear in time between motion samples, so both ends decide), and prescribed inflows.
-  int jin0 = m.ny, jin1 = -1, iin0 = m.nx, iin1 = -1;
+  std::fill(m.in0.begin(), m.in0.end(), 1 << 29), std::fill(m.in1.begin(), m.in1.end(), -1);
+  bool inflow_possible = false;
   auto add_in = [&](const BoundaryFace& f) {
-    jin0 = std::min(jin0, f.j), jin1 = std::max(jin1, f.j), iin0 = std::min(iin0, f.i), iin1 = std::max(iin1, f.i);
+    const size_t r = size_t(f.j);
+    m.in0[r] = std::min(m.in0[r], f.i), m.in1[r] = std::max(m.in1[r], f.i);
+    inflow_possible = true;
   };
   if (env_.n_edge_points() > 0) {
     std::vector<double> ea(m.elev.size()), eb(m.elev.size()), dum(m.elev.size());
@@ -1192,7 +1302,6 @@ void Solver::advance_to(double T) {
     if ((f.kind == FaceKind::inflow && (f.in_h > 0 || f.in_un != 0)) || (f.kind == FaceKind::discharge && f.in_q > 0) ||
         (f.kind == FaceKind::level && f.in_h > 0))
       add_in(f);
-  const bool inflow_possible = jin1 >= 0;
   if (!m.wet_valid) scan_wet(m);
   m.lap(m.timing.other);
   while (t_ < T) {
@@ -1204,21 +1313,17 @@ void Solver::advance_to(double T) {
       std::fill(m.h.begin(), m.h.end(), 0.0);
       std::fill(m.hu.begin(), m.hu.end(), 0.0);
       std::fill(m.hv.begin(), m.hv.end(), 0.0);
-      m.wj1 = -1, m.wi1 = -1, m.hmax = 0;
+      std::fill(m.row_i0.begin(), m.row_i0.end(), 1 << 30), std::fill(m.row_i1.begin(), m.row_i1.end(), -1);
+      m.hmax = 0;
     }
-    // Active box: cells holding water, widened by the stencil and the distance water can
-    // travel in one step (< 1 cell per stage), plus the faces where inflow is possible.
-    int jmin = m.wj0, jmax = m.wj1, imin = m.wi0, imax = m.wi1;
-    if (jmax < 0) jmin = m.ny, imin = m.nx, imax = -1;
-    if (inflow_possible)
-      jmin = std::min(jmin, jin0), jmax = std::max(jmax, jin1), imin = std::min(imin, iin0), imax = std::max(imax, iin1);
-    if (jmax < 0) {  // dry deck and nothing can come in: nothing to compute
+    // Active cells: those holding water or where inflow is possible, widened by the stencil and
+    // the distance water can travel in one step (< 1 cell per stage), row by row.
+    set_active(m);
+    if (m.r1 < 0) {  // dry deck and nothing can come in: nothing to compute
       stats_.skipped_dry = true;
       t_ = T;
       break;
     }
-    m.r0 = std::max(0, jmin - 3), m.r1 = std::min(m.ny - 1, jmax + 3);
-    m.c0 = std::max(0, imin - 3), m.c1 = std::min(m.nx - 1, imax + 3);
     m.lap(m.timing.other);
     StageOut s1 = stage(m, d_, p_, env_, t_, false, 0.0);
     double dt_cap = 1e300;
@@ -1247,8 +1352,10 @@ void Solver::advance_to(double T) {
             p_.max_substeps, t_, T, dt_cap));
     }
     m.h.swap(m.hs), m.hu.swap(m.hus), m.hv.swap(m.hvs);
-    // The old state is zero outside the box (the box holds all its water): so is the spare.
-    m.sr0 = m.r0, m.sr1 = m.r1, m.sc0 = m.c0, m.sc1 = m.c1;
+    // The old state is zero outside the active cells (they hold all its water): so is the spare.
+    // The wet columns of the new state are those of its rows in the box (set by stage 2), rows
+    // outside it stay dry.
+    set_spare_to_active(m);
     // Cheap per-step guard; the cell scan runs only when it trips. A face speed above u_abort
     // (rate * min(dx, dy) bounds the fastest |u| + c from below) or a NaN anywhere in the
     // fluxes (it reaches h within a step) trips it.
@@ -1259,12 +1366,6 @@ void Solver::advance_to(double T) {
       check_state(!std::isfinite(s2.hsum) || !std::isfinite(s2.rate) ? "a value became non-finite" : "the flow ran away");
       t_ = t_old;
     }
-    m.wj0 = m.ny, m.wj1 = -1, m.wi0 = m.nx, m.wi1 = -1;
-    for (int j = m.r0; j <= m.r1; ++j)
-      if (m.row_i1[size_t(j + 2)] >= 0) {
-        m.wj0 = std::min(m.wj0, j), m.wj1 = std::max(m.wj1, j);
-        m.wi0 = std::min(m.wi0, m.row_i0[size_t(j + 2)]), m.wi1 = std::max(m.wi1, m.row_i1[size_t(j + 2)]);
-      }
     m.hmax = s2.hmax;
     inflow_ += 0.5 * dt * (s1.in + s2.in);
     outflow_ += 0.5 * dt * (s1.out + s2.out);
@@ -1274,6 +1375,10 @@ void Solver::advance_to(double T) {
     t_ = last ? T : t_ + dt;
     ++total_steps_, ++stats_.substeps;
     m.timing.box_cells += double(m.r1 - m.r0 + 1) * double(m.c1 - m.c0 + 1);
+    for (int j = m.r0; j <= m.r1; ++j) {
+      const int a = std::max(m.act0[size_t(j)], m.fx0[size_t(j)]), b = std::min(m.act1[size_t(j)], m.fx1[size_t(j)]);
+      if (a <= b) m.timing.active_cells += double(b - a + 1);
+    }
     if (++steps > p_.max_substeps)
       throw NumericalFailure(fmt::format(
           "deckflow: CFL limit cannot be met: more than {} sub-steps between t = {} s and {} s (dt = {:.3g} s); "
@@ -1341,26 +1446,39 @@ void Solver::deck_forces_now(std::vector<double>& force) const {
 }
 
 namespace {
-// Load of the wall-face state of boundary face n on its panel (N) and its wetted area (m^2).
-inline void wall_face_load(const Impl& m, const Domain& d, const Params& p, const Field& F, size_t n, double& force,
-                           double& wetted) {
+// The state of boundary face n's cell for its wall load: false where the cell is dry (no load),
+// else its depth h, normal velocity towards the face un, raw and clamped g_n.
+inline bool wall_face_state(const Impl& m, const Domain& d, const Params& p, const Field& F, size_t n, double& h,
+                            double& un, double& gnr, double& g) {
   const BoundaryFace& f = d.faces[n];
   const size_t c = m.bcell[n];
-  const double h = m.h[c];
-  force = wetted = 0;
-  if (h <= 0) return;
+  h = m.h[c];
+  if (h <= 0) return false;
   const double uu = h > p.h_min ? m.hu[c] / h : 0, vv = h > p.h_min ? m.hv[c] / h : 0;
   const double gz = F.c0.z() + F.M(2, 0) * m.xcol[size_t(f.i + 2)] + F.M(2, 1) * m.ycol[size_t(f.j + 2)] + F.M(2, 2) * m.zb[c];
-  const double gnr = -gz + 2.0 * (F.omega.x() * vv - F.omega.y() * uu);
-  const double g = std::max(gnr, p.gn_floor);
-  const double un = f.side * (f.dir == 0 ? uu : vv);
-  // The solver's own wall-face state: depth h* of the Riemann problem against the wall.
-  const double hs = wall_depth(h, un, g);
+  gnr = -gz + 2.0 * (F.omega.x() * vv - F.omega.y() * uu);
+  g = std::max(gnr, p.gn_floor);
+  un = f.side * (f.dir == 0 ? uu : vv);
+  return true;
+}
+// Load on face n's panel (N) and its wetted area (m^2) from the wall-face depth hs of its state
+// (the depth h* of the solver's own Riemann problem against the wall).
+inline void wall_face_force(const Impl& m, const Domain& d, size_t n, double hs, double gnr, double& force,
+                            double& wetted) {
+  const BoundaryFace& f = d.faces[n];
   const double mm = std::min(hs, f.crest);
   const double len = m.blen[n];
   const double solid = 1.0 - f.port;  // a freeing port carries no load
   force = d.rho * std::max(gnr, 0.0) * (hs * mm - 0.5 * mm * mm) * len * solid;
   wetted = mm * len * solid;
+}
+// Load of the wall-face state of boundary face n on its panel (N) and its wetted area (m^2).
+inline void wall_face_load(const Impl& m, const Domain& d, const Params& p, const Field& F, size_t n, double& force,
+                           double& wetted) {
+  force = wetted = 0;
+  double h, un, gnr, g;
+  if (!wall_face_state(m, d, p, F, n, h, un, gnr, g)) return;
+  wall_face_force(m, d, n, wall_depth(h, un, g), gnr, force, wetted);
 }
 // Load of bed-step face n on its panel (N) and its wetted area (m^2): the step force fs of
 // lift_over_step on the low side's water, from the cell states as the step flux takes them, with
@@ -1454,15 +1572,26 @@ void Solver::loads_update(int r0, int r1, int c0, int c1, bool deck) {
     std::vector<double>& ww = m.load_ww;
     fw.assign(d_.wall_panels.size(), 0.0);
     ww.assign(d_.wall_panels.size(), 0.0);
+    // As wall_face_load() face by face, with the wall-face depths of the wet faces solved
+    // together; the panel sums are added in the same face order.
+    int nw = 0;
     for (int j = r0; j <= r1; ++j)
       for (int e = m.crow_s[size_t(j)]; e < m.crow_s[size_t(j) + 1]; ++e) {
         const size_t n = size_t(m.crow[size_t(e)]);
         const BoundaryFace& f = d_.faces[n];
         if (f.panel < 0 || f.i < c0 || f.i > c1) continue;
-        double fo, wo;
-        wall_face_load(m, d_, p_, F, n, fo, wo);
-        fw[size_t(f.panel)] += fo, ww[size_t(f.panel)] += wo;
+        double h, un, gnr, g;
+        if (!wall_face_state(m, d_, p_, F, n, h, un, gnr, g)) continue;
+        const size_t k = size_t(nw++);
+        m.wl_h[k] = h, m.wl_un[k] = un, m.wl_g[k] = g, m.wl_gr[k] = gnr, m.wl_face[k] = int(n);
       }
+    wall_depth_n(nw, m.wl_h.data(), m.wl_un.data(), m.wl_g.data(), m.wl_hs.data());
+    for (int k = 0; k < nw; ++k) {
+      const size_t n = size_t(m.wl_face[size_t(k)]);
+      double fo, wo;
+      wall_face_force(m, d_, n, m.wl_hs[size_t(k)], m.wl_gr[size_t(k)], fo, wo);
+      fw[size_t(d_.faces[n].panel)] += fo, ww[size_t(d_.faces[n].panel)] += wo;
+    }
     for (size_t n = 0; n < d_.step_faces.size(); ++n) {
       const StepFace& sf = d_.step_faces[n];
       if (sf.panel < 0 || sf.j < r0 - 1 || sf.j > r1 || sf.i < c0 - 1 || sf.i > c1) continue;  // dry outside the box
