@@ -18,6 +18,29 @@ add_compile_options(-Wall -Wextra -Wpedantic -fno-math-errno)
 if(GW_NATIVE)
   add_compile_options(-march=native)
 endif()
+# Sanitizer build (docs/hardening.md): AddressSanitizer + UndefinedBehaviorSanitizer on every
+# target, halting at the first report so that a test cannot pass past one. float-cast-overflow
+# is not part of GCC's "undefined" group (it is of clang's); a NaN or huge double cast to an
+# integer is undefined behaviour we want reported. _GLIBCXX_ASSERTIONS adds bounds checks to
+# std::vector::operator[] and friends, which ASan misses within a vector's capacity.
+option(GW_SANITIZE "Build with -fsanitize=address,undefined (docs/hardening.md)" OFF)
+if(GW_SANITIZE)
+  set(GW_SANITIZE_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+      -fno-omit-frame-pointer)
+  add_compile_options(${GW_SANITIZE_FLAGS} -g1 -D_GLIBCXX_ASSERTIONS)
+  add_link_options(${GW_SANITIZE_FLAGS})
+endif()
+# Fuzzing build (clang only; `make fuzz`): coverage instrumentation for libFuzzer plus ASan and
+# UBSan on every library, assertions (Eigen's included) left on so a bad index aborts.
+option(GW_FUZZ "Build the libFuzzer targets in fuzz/ (clang; docs/hardening.md)" OFF)
+if(GW_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GW_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -O1 -gline-tables-only)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -50,3 +73,6 @@ add_subdirectory(structcheck)
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+if(GW_FUZZ)
+  add_subdirectory(fuzz)
+endif()

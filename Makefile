@@ -10,7 +10,7 @@ STAGES := hydrostatics hydro rao motion motion_linear relmotion relmotion_linear
           structcheck summary stage-times
 SMOKE := STUDY=data/smoke/study.toml RUNS=runs/smoke
 
-.PHONY: all deps deps-slurm build test test-fast bench all-cases smoke-study docs clean archive verify-archive \
+.PHONY: all deps deps-slurm deps-fuzz build test test-sanitize fuzz test-fast bench all-cases smoke-study docs clean archive verify-archive \
         $(STAGES)
 .DELETE_ON_ERROR:
 
@@ -32,6 +32,37 @@ build: deps $(BUILD)/CMakeCache.txt
 # Installs what is missing, builds (from scratch on a fresh clone), runs every test tier.
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900
+
+# Sanitizer build (docs/hardening.md): ASan + UBSan, everything built in $(ASAN_BUILD), then the
+# tiers in SANITIZE_LABELS (CI: unit and stage; SANITIZE_LABELS=. for the whole suite).
+ASAN_BUILD ?= build-asan
+SANITIZE_LABELS ?= unit|stage
+CCACHE := $(shell command -v ccache 2>/dev/null)
+LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE) -DCMAKE_C_COMPILER_LAUNCHER=$(CCACHE))
+SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:check_initialization_order=1 \
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  LSAN_OPTIONS=suppressions=$(abspath scripts/lsan.supp):print_suppressions=0
+test-sanitize: deps
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DGW_SANITIZE=ON $(LAUNCHER)
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
+	cd $(ASAN_BUILD) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS) --timeout 1800 -L '$(SANITIZE_LABELS)'
+
+# libFuzzer targets (docs/hardening.md): clang 14 build in $(FUZZ_BUILD), seeds from the shipped
+# data and small stage outputs, then each target in FUZZ_TARGETS for FUZZ_S seconds, one after
+# another; inputs that crash, leak or hang land in $(FUZZ_OUT)/crashes/<target>/.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_OUT ?= fuzz-out
+FUZZ_S ?= 600
+FUZZ_TARGETS ?= toml gdf stl h5 h5_raw
+deps-fuzz:
+	./scripts/install-deps.sh --with-fuzz
+
+fuzz: deps-fuzz
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=Debug -DGW_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 \
+	  -DCMAKE_C_COMPILER=clang-14 $(LAUNCHER)
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzzers motion relmotion deckflow loads
+	test -d $(FUZZ_BUILD)/fuzz-seeds || ./scripts/fuzz-corpus.sh $(FUZZ_BUILD)
+	./scripts/fuzz.sh $(FUZZ_BUILD) $(FUZZ_S) $(FUZZ_OUT) $(FUZZ_TARGETS)
 
 bench: build
 	cmake --build $(BUILD) -j $(JOBS) --target bench

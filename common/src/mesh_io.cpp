@@ -88,15 +88,17 @@ Mesh weld(const Mesh& m, double tol) {
     bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
   };
   struct KeyHash {
+    // Unsigned: a mesh far from the origin has cell indices whose products overflow.
     size_t operator()(const Key& k) const {
-      return static_cast<size_t>(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
+      return static_cast<size_t>(uint64_t(k.x) * 73856093ULL ^ uint64_t(k.y) * 19349663ULL ^
+                                 uint64_t(k.z) * 83492791ULL);
     }
   };
   std::unordered_map<Key, std::vector<int>, KeyHash> grid;
-  auto cell = [&](const Eigen::Vector3d& v) {
-    return Key{static_cast<int64_t>(std::floor(v.x() / tol)), static_cast<int64_t>(std::floor(v.y() / tol)),
-               static_cast<int64_t>(std::floor(v.z() / tol))};
-  };
+  // Clamped so that the integer conversion is defined for any finite coordinate; clamped cells
+  // only share a bucket, the distance test below still decides.
+  auto index = [&](double c) { return static_cast<int64_t>(std::clamp(std::floor(c / tol), -4e18, 4e18)); };
+  auto cell = [&](const Eigen::Vector3d& v) { return Key{index(v.x()), index(v.y()), index(v.z())}; };
   for (size_t i = 0; i < m.vertices.size(); ++i) {
     const auto& v = m.vertices[i];
     Key c = cell(v);
@@ -205,7 +207,9 @@ Mesh read_gdf(const std::filesystem::path& path) {
   Mesh m;
   m.source = file;
   m.half_y = isy == 1;
-  m.vertices.reserve(4 * npan);
+  // A vertex takes at least 6 characters ("0 0 0\n"): a short file cannot claim a huge NPAN
+  // into a huge allocation (the truncation is reported below).
+  m.vertices.reserve(std::min<size_t>(4 * size_t(npan), text.size() / 6));
   for (long p = 0; p < npan; ++p) {
     for (int k = 0; k < 4; ++k) {
       double x, y, z;
@@ -215,7 +219,11 @@ Mesh read_gdf(const std::filesystem::path& path) {
       }
       if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
         throw BadFile(file, fmt::format("panel {}: non-finite coordinate", p + 1));
-      m.vertices.emplace_back(x * ulen, y * ulen, z * ulen);
+      const Eigen::Vector3d v(x * ulen, y * ulen, z * ulen);
+      if (!v.allFinite())
+        throw BadFile(file, fmt::format("panel {}: coordinate times ULEN {} overflows; expected a mesh in metres after "
+                                        "scaling", p + 1, ulen));
+      m.vertices.push_back(v);
     }
     int b = static_cast<int>(4 * p);
     m.faces.push_back({b, b + 1, b + 2, b + 3});

@@ -18,6 +18,7 @@
 #include "gw/errors.h"
 #include "gw/ship.h"
 #include "gw/h5.h"
+#include "gw/relmotion_summary.h"
 #include "gw/stage.h"
 #include "gw/study.h"
 
@@ -156,12 +157,10 @@ void print_make(const gw::Study& st, const gw::SeaStateTable& seas, const std::v
 // The selection of one case (SSC-423 §3.2): relmotion's decision, with why. Make reads the
 // `selected = ` line as data to choose the case's next products.
 void print_selection(const std::string& relmotion) {
-  gw::h5::Reader r(relmotion, "greenwater.relmotion");
-  const bool sel = r.read_u8("/summary/selected").at(0) != 0;
-  const double rate = r.read_scalar("/summary/incident_rate_per_30min");
-  const double thr = r.read_scalar("/summary/threshold_per_30min");
-  const int n = r.read_i32("/summary/incident_count").at(0);
-  const double dur = r.read_scalar("/summary/duration_s");
+  const gw::RelmotionSummary sm = gw::read_relmotion_summary(relmotion);
+  const bool sel = sm.selected;
+  const double rate = sm.incident_rate_per_30min, thr = sm.threshold_per_30min, dur = sm.duration_s;
+  const int n = sm.incident_count;
   std::cout << "# selection for deckflow, loads and structcheck (SSC-423 §3.2), from relmotion.h5 /summary\n"
             << fmt::format("selected = {}\n", sel ? "true" : "false")
             << fmt::format("incident_count = {}\nduration_s = {}\nincident_rate_per_30min = {}\n", n, num(dur),

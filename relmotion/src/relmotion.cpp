@@ -14,6 +14,7 @@
 
 #include "gw/errors.h"
 #include "gw/h5.h"
+#include "gw/relmotion_summary.h"
 #include "gw/study.h"
 #include "gw/units.h"
 
@@ -337,10 +338,9 @@ void write_table(const std::filesystem::path& study_path, const std::string& pat
     for (size_t at; (at = path.find(tag)) != std::string::npos;) path.replace(at, tag.size(), c.name);
     std::string ours = ",,,,";
     if (std::filesystem::exists(path)) {
-      h5::Reader r(path, "greenwater.relmotion");
-      ours = fmt::format("{},{},{},{},{}", r.read_i32("/summary/incident_count").at(0),
-                         r.read_scalar("/summary/incident_rate_per_30min"), r.read_i32("/summary/event_count").at(0),
-                         r.read_scalar("/summary/max_exceedance"), int(r.read_u8("/summary/selected").at(0)));
+      const RelmotionSummary sm = read_relmotion_summary(path);
+      ours = fmt::format("{},{},{},{},{}", sm.incident_count, sm.incident_rate_per_30min, sm.event_count,
+                         sm.max_exceedance, int(sm.selected));
     }
     const bool pub = c.published_incidents >= 0;
     os << fmt::format("{},{},{},{},{},{},{},{}\n", c.name, c.ship, c.sea_state, c.heading_deg, c.speed_kn, ours,
