@@ -33,10 +33,13 @@ build: deps $(BUILD)/CMakeCache.txt
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900
 
-# Sanitizer build (docs/hardening.md): ASan + UBSan, everything built in $(ASAN_BUILD), then the
-# tiers in SANITIZE_LABELS (CI: unit and stage; SANITIZE_LABELS=. for the whole suite).
+# Sanitizer build (docs/hardening.md): ASan + UBSan in $(ASAN_BUILD), the executables and the
+# test tiers of SANITIZE_TIERS (CI: unit and stage), then those tiers' tests.
+# The whole suite: make test-sanitize SANITIZE_TIERS="unit stage validation".
 ASAN_BUILD ?= build-asan
-SANITIZE_LABELS ?= unit|stage
+SANITIZE_TIERS ?= unit stage
+SANITIZE_LABELS = $(subst $(eval) ,|,$(strip $(SANITIZE_TIERS)))
+SANITIZE_TARGETS = motion relmotion deckflow loads structcheck gw-study gw-schema-doc $(addprefix tests_,$(SANITIZE_TIERS))
 CCACHE := $(shell command -v ccache 2>/dev/null)
 LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE) -DCMAKE_C_COMPILER_LAUNCHER=$(CCACHE))
 SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:check_initialization_order=1 \
@@ -44,8 +47,8 @@ SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:check_initia
   LSAN_OPTIONS=suppressions=$(abspath scripts/lsan.supp):print_suppressions=0
 test-sanitize: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DGW_SANITIZE=ON $(LAUNCHER)
-	cmake --build $(ASAN_BUILD) -j $(JOBS)
-	cd $(ASAN_BUILD) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS) --timeout 1800 -L '$(SANITIZE_LABELS)'
+	cmake --build $(ASAN_BUILD) -j $(JOBS) --target $(SANITIZE_TARGETS)
+	cd $(ASAN_BUILD) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS) --timeout 1800 -L '^($(SANITIZE_LABELS))$$'
 
 # libFuzzer targets (docs/hardening.md): clang 14 build in $(FUZZ_BUILD), seeds from the shipped
 # data and small stage outputs, then each target in FUZZ_TARGETS for FUZZ_S seconds, one after

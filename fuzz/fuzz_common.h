@@ -61,6 +61,7 @@ void expect_clean(const std::string& file, F&& f) {
     f();
   } catch (const gw::Error& e) {
     const std::string msg = e.what();
+    if (std::getenv("GW_FUZZ_VERBOSE")) std::fprintf(stderr, "fuzz: rejected: %s\n", msg.c_str());
     if (e.code() != gw::Exit::bad_input && e.code() != gw::Exit::bad_file)
       finding("gw::Error with exit code " + std::to_string(static_cast<int>(e.code())) + ": " + msg);
     if (msg.find(file) == std::string::npos) finding("error message does not name the file " + file + ": " + msg);

@@ -12,6 +12,7 @@
 #include <limits>
 #include <map>
 
+#include "gw/h5.h"
 #include "gw/schema.h"
 #include "h5_readers.h"
 

@@ -14,6 +14,11 @@ foreach(src ${GW_TEST_SOURCES})
   string(REGEX REPLACE "_$" "" tier ${tier_prefix})
   set(target test_${area}_${name})
   add_executable(${target} ${src})
+  # tests_<tier>: every test executable of one tier (make test-sanitize builds two tiers only).
+  if(NOT TARGET tests_${tier})
+    add_custom_target(tests_${tier})
+  endif()
+  add_dependencies(tests_${tier} ${target})
   target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main gw_common gw_motion gw_relmotion gw_deckflow
                         gw_loads gw_structcheck)
   target_compile_definitions(${target} PRIVATE GW_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GW_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -1,6 +1,7 @@
 #include "gw/h5.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <system_error>
 
@@ -277,7 +278,12 @@ Reader::Reader(const fs::path& path, const std::string& schema_name, int min_ver
   std::string found = attr_string("/", "schema");
   if (found != schema_name)
     throw BadFile(path.string(), "schema is '" + found + "', expected '" + schema_name + "'", rebuild);
-  version_ = static_cast<int>(attr_f64("/", "schema_version"));
+  // Checked before the conversion: a NaN or huge version would make it undefined.
+  const double v = attr_f64("/", "schema_version");
+  if (!(v >= 0 && v <= 1e6 && v == std::floor(v)))
+    throw BadFile(path.string(), "schema_version is " + std::to_string(v) + ", expected a small non-negative integer",
+                  rebuild);
+  version_ = static_cast<int>(v);
   int lo = min_version < 0 ? schema_->version : min_version;
   if (version_ < lo || version_ > schema_->version)
     throw BadFile(path.string(),
@@ -386,8 +392,10 @@ Eigen::MatrixXd Reader::read_matrix(const std::string& path) const {
 std::vector<std::string> Reader::read_strings(const std::string& path) const {
   if (!has(path)) throw BadFile(path_.string(), "missing dataset " + path, schema_->make_target);
   Handle ds(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!ds) throw BadFile(path_.string(), path + " is not a dataset", schema_->make_target);
   Handle space(H5Dget_space(ds.get()), H5Sclose);
   hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  if (n < 0) throw BadFile(path_.string(), "cannot read the dataspace of " + path, schema_->make_target);
   Handle ftype(H5Dget_type(ds.get()), H5Tclose);
   if (H5Tget_class(ftype.get()) != H5T_STRING || H5Tis_variable_str(ftype.get()) <= 0)
     throw BadFile(path_.string(), "dataset " + path + " is not a variable-length string dataset", schema_->make_target);
@@ -437,6 +445,11 @@ std::string Reader::attr_string(const std::string& object, const std::string& na
   Handle ftype(H5Aget_type(a.get()), H5Tclose);
   if (H5Tget_class(ftype.get()) != H5T_STRING)
     throw BadFile(path_.string(), "attribute " + object + "@" + name + " is not a string", schema_->make_target);
+  // One string is read below: an array would be written past the buffer.
+  Handle space(H5Aget_space(a.get()), H5Sclose);
+  if (H5Sget_simple_extent_npoints(space.get()) != 1)
+    throw BadFile(path_.string(), "attribute " + object + "@" + name + " is not a single string",
+                  schema_->make_target);
   if (H5Tis_variable_str(ftype.get()) > 0) {
     char* p = nullptr;
     Handle mt(H5Tcopy(H5T_C_S1), H5Tclose);

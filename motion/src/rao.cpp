@@ -54,6 +54,10 @@ RaoResult run_rao(const RaoOptions& o, const gw::Provenance& prov) {
   in.expect_dims("/radiation_damping", {nw, 6, 6});
   in.expect_dims("/excitation_re", {nhh, nw, 6});
   in.expect_dims("/excitation_im", {nhh, nw, 6});
+  in.expect_dims("/hydrostatics/stiffness", {6, 6});
+  in.expect_dims("/mass/mass_matrix", {6, 6});
+  in.expect_dims("/reference_point", {3});
+  in.expect_dims("/mass/cog", {3});
   auto Av = in.read_f64("/added_mass"), Bv = in.read_f64("/radiation_damping");
   auto Xr = in.read_f64("/excitation_re"), Xi = in.read_f64("/excitation_im");
   Mat6 C = in.read_matrix("/hydrostatics/stiffness"), M = in.read_matrix("/mass/mass_matrix");
