@@ -473,9 +473,13 @@ std::vector<std::string> Reader::list(const std::string& group) const {
   Handle g(H5Gopen2(file_.get(), group.c_str(), H5P_DEFAULT), H5Gclose);
   if (!g) return names;
   H5G_info_t info;
-  H5Gget_info(g.get(), &info);
+  if (H5Gget_info(g.get(), &info) < 0)
+    throw BadFile(path_.string(), "cannot read group " + group + " (corrupt?)", schema_->make_target);
   for (hsize_t i = 0; i < info.nlinks; ++i) {
     ssize_t len = H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+    if (len < 0)
+      throw BadFile(path_.string(), "cannot read the member names of group " + group + " (corrupt?)",
+                    schema_->make_target);
     std::string s(static_cast<size_t>(len) + 1, '\0');
     H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, s.data(), s.size(), H5P_DEFAULT);
     s.resize(static_cast<size_t>(len));
