@@ -12,12 +12,12 @@ for t in "$@"; do
   mkdir -p "$out/corpus/$t" "$out/crashes/$t"
   echo "fuzz: $t for ${secs} s (log $out/$t.log)" >&2
   # -rss_limit_mb: a reader needing more than 2 GB for a small input is itself a finding.
-  # fuzz_h5_raw: libhdf5's own bugs are suppressed (fuzz/h5_raw.supp), and a huge allocation it
+  # fuzz_h5_raw: libhdf5's own bugs are suppressed (fuzz/h5_raw.*.supp), and a huge allocation it
   # attempts from a corrupt size field returns NULL (which libhdf5 handles) instead of aborting.
   env=()
   if [ "$t" = h5_raw ]; then
-    supp=$(cd "$(dirname "$0")/../fuzz" && pwd)/h5_raw.supp
-    env=(ASAN_OPTIONS="suppressions=$supp:allocator_may_return_null=1" LSAN_OPTIONS="suppressions=$supp")
+    supp=$(cd "$(dirname "$0")/../fuzz" && pwd)/h5_raw
+    env=(ASAN_OPTIONS="suppressions=$supp.asan.supp:allocator_may_return_null=1" LSAN_OPTIONS="suppressions=$supp.lsan.supp")
   fi
   env "${env[@]}" "$build/bin/fuzz_$t" -fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1 \
     -max_total_time="$secs" -timeout=30 -rss_limit_mb=2048 -print_final_stats=1 \
