@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <new>
 #include <system_error>
 
 #include "gw/errors.h"
@@ -326,10 +328,32 @@ std::vector<char> Reader::read_raw(const std::string& path, hid_t mem_type, size
     throw BadFile(path_.string(),
                   "dataset " + path + " has rank " + std::to_string(d.size()) + ", expected " + std::to_string(rank),
                   schema_->make_target);
+  // The dims come from the file: a corrupt dataspace can claim more elements than any memory
+  // (or than size_t counts), which must be a BadFile, not an overflow or a std::bad_alloc.
   hsize_t n = 1;
-  for (auto x : d) n *= x;
-  std::vector<char> buf(n * elem);
+  for (auto x : d) {
+    if (x != 0 && n > std::numeric_limits<hsize_t>::max() / elem / x)
+      throw BadFile(path_.string(), "dataset " + path + " claims more elements than can be addressed (corrupt?)",
+                    schema_->make_target);
+    n *= x;
+  }
   Handle ds(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), H5Dclose);
+  // Nor may it claim more than its stored bytes can hold: deflate packs at most ~1030:1, and our
+  // writers store every element. 64 GiB caps a corrupt storage size as well.
+  const hsize_t stored = H5Dget_storage_size(ds.get());
+  const hsize_t plausible = std::min<hsize_t>(hsize_t(1) << 36, stored / 8 * 8800 + (hsize_t(1) << 20));
+  if (n * elem > plausible)
+    throw BadFile(path_.string(),
+                  "dataset " + path + " claims " + std::to_string(n) + " elements but stores " + std::to_string(stored) +
+                      " bytes (corrupt?)",
+                  schema_->make_target);
+  std::vector<char> buf;
+  try {
+    buf.resize(n * elem);
+  } catch (const std::bad_alloc&) {
+    throw BadFile(path_.string(), "dataset " + path + " of " + std::to_string(n) + " elements does not fit in memory",
+                  schema_->make_target);
+  }
   Handle ftype(H5Dget_type(ds.get()), H5Tclose);
   H5T_class_t cls = H5Tget_class(ftype.get());
   H5T_class_t want = H5Tget_class(mem_type);
