@@ -1,7 +1,10 @@
 #include "gw/h5.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
+#include <new>
 #include <system_error>
 
 #include <spdlog/spdlog.h>
@@ -377,7 +380,12 @@ Reader::Reader(const fs::path& path, const std::string& schema_name, int min_ver
   std::string found = attr_string("/", "schema");
   if (found != schema_name)
     throw BadFile(path.string(), "schema is '" + found + "', expected '" + schema_name + "'", rebuild);
-  version_ = static_cast<int>(attr_f64("/", "schema_version"));
+  // Checked before the conversion: a NaN or huge version would make it undefined.
+  const double v = attr_f64("/", "schema_version");
+  if (!(v >= 0 && v <= 1e6 && v == std::floor(v)))
+    throw BadFile(path.string(), "schema_version is " + std::to_string(v) + ", expected a small non-negative integer",
+                  rebuild);
+  version_ = static_cast<int>(v);
   int lo = min_version < 0 ? schema_->version : min_version;
   if (version_ < lo || version_ > schema_->version)
     throw BadFile(path.string(),
@@ -470,10 +478,32 @@ std::vector<char> Reader::read_raw(const std::string& path, hid_t mem_type, size
     throw BadFile(path_.string(),
                   "dataset " + path + " has rank " + std::to_string(d.size()) + ", expected " + std::to_string(rank),
                   schema_->make_target);
+  // The dims come from the file: a corrupt dataspace can claim more elements than any memory
+  // (or than size_t counts), which must be a BadFile, not an overflow or a std::bad_alloc.
   hsize_t n = 1;
-  for (auto x : d) n *= x;
-  std::vector<char> buf(n * elem);
+  for (auto x : d) {
+    if (x != 0 && n > std::numeric_limits<hsize_t>::max() / elem / x)
+      throw BadFile(path_.string(), "dataset " + path + " claims more elements than can be addressed (corrupt?)",
+                    schema_->make_target);
+    n *= x;
+  }
   Handle ds = open_dataset(path);
+  // Nor may it claim more than its stored bytes can hold: deflate packs at most ~1030:1, and our
+  // writers store every element. 64 GiB caps a corrupt storage size as well.
+  const hsize_t stored = H5Dget_storage_size(ds.get());
+  const hsize_t plausible = std::min<hsize_t>(hsize_t(1) << 36, stored / 8 * 8800 + (hsize_t(1) << 20));
+  if (n * elem > plausible)
+    throw BadFile(path_.string(),
+                  "dataset " + path + " claims " + std::to_string(n) + " elements but stores " + std::to_string(stored) +
+                      " bytes (corrupt?)",
+                  schema_->make_target);
+  std::vector<char> buf;
+  try {
+    buf.resize(n * elem);
+  } catch (const std::bad_alloc&) {
+    throw BadFile(path_.string(), "dataset " + path + " of " + std::to_string(n) + " elements does not fit in memory",
+                  schema_->make_target);
+  }
   Handle ftype(H5Dget_type(ds.get()), H5Tclose);
   if (!ftype) fail("cannot read the element type of " + path);
   H5T_class_t cls = H5Tget_class(ftype.get());
