@@ -52,6 +52,8 @@ HydroDb load_hydro_db(const std::filesystem::path& path);
 
 struct Autopilot {
   bool enabled = true;
+  // Gains: these defaults apply only where the caller sets none; configure_ship() places them
+  // per ship and speed (motion/src/cli_run.cpp, tune_autopilot).
   double kp = 3.0;             // rudder angle per heading error, rad/rad
   double ki = 0.03;            // 1/s
   double kd = 25.0;            // s
