@@ -195,24 +195,38 @@ void wave_points(const WaveSet& w, const double* psi, const double* x, const dou
     const float xi = static_cast<float>(x[i]), yi = static_cast<float>(y[i]), zi = static_cast<float>(z[i]);
     float e, ex, ey, P, Px, Py, Pz;
     if (model == PressureModel::extrapolation) {
-      const v8f zc = splat(zi < 0.0f ? zi : 0.0f);
-      v8f ve{}, vex{}, vey{}, vP{}, vPx{}, vPy{}, vPz{};
+      // The elevation sums first; the pressure sums only where they are used: below the calm
+      // level (above it e^{k min(z,0)} = 1 and the pressure sums equal the elevation sums,
+      // bit for bit) and below the local surface (a dry point takes the hydrostatic continuation).
+      v8f ve{}, vex{}, vey{};
       for (size_t b = 0; b < nb; ++b) {
         const size_t j = 8 * b;
-        const v8f kxv = load8(kx + j), kyv = load8(ky + j), kv = load8(kk + j), av = load8(a + j);
+        const v8f kxv = load8(kx + j), kyv = load8(ky + j), av = load8(a + j);
         v8f s, c;
         sincos_v(kxv * xi + kyv * yi + load8(ps + j), s, c);
-        const v8f ac = av * c, as = av * s, E = exp_v(kv * zc), asE = as * E, acE = ac * E;
+        const v8f ac = av * c, as = av * s;
+        std::memcpy(cb + j, &ac, sizeof ac);
+        std::memcpy(sb + j, &as, sizeof as);
         ve += ac;
         vex -= kxv * as;
         vey -= kyv * as;
-        vP += acE;
-        vPx -= kxv * asE;
-        vPy -= kyv * asE;
-        vPz += kv * acE;
       }
-      e = hsum(ve), ex = hsum(vex), ey = hsum(vey), P = hsum(vP), Px = hsum(vPx), Py = hsum(vPy), Pz = hsum(vPz);
-      if (!(zi < 0.0f)) Pz = 0;  // constant extension above the calm level
+      e = hsum(ve), ex = hsum(vex), ey = hsum(vey);
+      if (!(zi < 0.0f) || !(zi <= e)) {
+        P = e, Px = ex, Py = ey, Pz = 0;  // constant extension above the calm level
+      } else {
+        const v8f zc = splat(zi);
+        v8f vP{}, vPx{}, vPy{}, vPz{};
+        for (size_t b = 0; b < nb; ++b) {
+          const size_t j = 8 * b;
+          const v8f kv = load8(kk + j), E = exp_v(kv * zc), acE = load8(cb + j) * E, asE = load8(sb + j) * E;
+          vP += acE;
+          vPx -= load8(kx + j) * asE;
+          vPy -= load8(ky + j) * asE;
+          vPz += kv * acE;
+        }
+        P = hsum(vP), Px = hsum(vPx), Py = hsum(vPy), Pz = hsum(vPz);
+      }
     } else {
       v8f ve{}, vex{}, vey{};
       for (size_t b = 0; b < nb; ++b) {
