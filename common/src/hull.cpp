@@ -114,6 +114,13 @@ double hull_deck_half_breadth(const HullForm& h, double x) {
   return std::max(bd, hull_wl_half_breadth(h, x));  // no tumblehome
 }
 
+double hull_max_deck_half_breadth(const HullForm& h) {
+  const double xa = -0.5 * h.lwl, xh = hull_x_head(h);
+  double b = 0;
+  for (int i = 0; i <= 1000; ++i) b = std::max(b, hull_deck_half_breadth(h, xa + (xh - xa) * i / 1000));
+  return b;
+}
+
 double hull_stem_z(const HullForm& h, double x) {
   const double L2 = 0.5 * h.lwl;
   if (x <= L2) return 0.0;
@@ -268,12 +275,14 @@ Mesh hull_mesh(const HullForm& h, const HullMeshOptions& o, bool half) {
       for (int j = 0; j + 1 < nbb; ++j) quad(A[j + off], A[j + off + 1], B[j + 1], B[j]);
     }
   }
-  // Deck (port half): rows from the centreline (k = 0) to the deck edge (k = nd).
+  // Deck (port half): rows from the centreline (k = 0) to the deck edge (k = nd). One round of
+  // beam (rise camber_m over the widest half-breadth b0) at every station, as DeckModel::z_deck.
   std::vector<std::vector<int>> deck(ns);
+  const double b0 = hull_max_deck_half_breadth(h);
   for (int i = 0; i < ns; ++i) {
     const double x = xs[i], bd = hull_deck_half_breadth(h, x), zd = hull_deck_height(h, x);
     // The stem head is a point: no camber there (a vertical cap on y = 0 would be a fin).
-    const double camber = i + 1 == ns ? 0.0 : o.camber_m;
+    const double camber = i + 1 == ns || !(b0 > 0) ? 0.0 : o.camber_m * (bd / b0) * (bd / b0);
     for (int k = 0; k < nd; ++k) {
       double s = static_cast<double>(k) / nd;
       deck[i].push_back(add(x, bd * s, zd + camber * (1 - s * s)));

@@ -40,8 +40,12 @@ double DeckModel::half_breadth_at(double xq) const { return interp(x, half_bread
 double DeckModel::z_side_at(double xq) const { return interp(x, z_side, xq); }
 double DeckModel::z_deck(double xq, double yq) const {
   const double hb = half_breadth_at(xq);
-  const double r = hb > 0 ? std::min(1.0, std::abs(yq) / hb) : 0.0;
-  return z_side_at(xq) + camber_m * (1 - r * r);
+  double b0 = camber_half_beam_m;
+  if (!(b0 > 0))
+    for (double b : half_breadth) b0 = std::max(b0, b);
+  if (!(b0 > 0)) return z_side_at(xq);
+  const double y = std::min(std::abs(yq), hb);
+  return z_side_at(xq) + camber_m * (hb * hb - y * y) / (b0 * b0);
 }
 std::vector<Eigen::Vector2d> DeckModel::outline() const {
   std::vector<Eigen::Vector2d> o;
@@ -186,6 +190,7 @@ Ship load_ship(const std::filesystem::path& path) {
     const HullForm& f = s.hull;
     const double fp = 0.5 * t1.LWL, xh = hull_x_head(f);
     dm.camber_m = d.number("camber_m", 0.0, 0.2 * t1.B, "m");
+    dm.camber_half_beam_m = hull_max_deck_half_breadth(f);
     const int nst = static_cast<int>(d.integer_or("stations", 41, 3, 2000));
     const double spacing = d.number_or("edge_point_spacing_m", 2.0, 0.05, 50.0, "m");
 

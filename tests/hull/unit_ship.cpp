@@ -98,7 +98,14 @@ TEST(HullShip, DeckModel) {
     // interpolation between stations is linear, and z_deck adds the camber at the centreline
     const double xm = 0.5 * (d.x[1] + d.x[2]);
     EXPECT_NEAR(d.half_breadth_at(xm), 0.5 * (d.half_breadth[1] + d.half_breadth[2]), 1e-12);
-    EXPECT_NEAR(d.z_deck(xm, 0.0), d.z_side_at(xm) + d.camber_m, 1e-12);
+    // One round of beam: the rise at the centreline is camber (hb/b0)^2, the full camber only
+    // at the widest station, so the deck near the stem is nearly flat across.
+    const double hb = d.half_breadth_at(xm), b0 = hull_max_deck_half_breadth(s.hull);
+    EXPECT_NEAR(d.camber_half_beam_m, b0, 1e-12);
+    EXPECT_NEAR(d.z_deck(xm, 0.0), d.z_side_at(xm) + d.camber_m * hb * hb / (b0 * b0), 1e-12);
+    EXPECT_NEAR(d.z_deck(xm, 0.5 * hb), d.z_side_at(xm) + d.camber_m * 0.75 * hb * hb / (b0 * b0), 1e-12);
+    EXPECT_GT(b0, 0.45 * s.table1.B);
+    EXPECT_LT(b0, 0.6 * s.table1.B);
     EXPECT_NEAR(d.z_deck(xm, d.half_breadth_at(xm)), d.z_side_at(xm), 1e-12);
     // outline counter-clockwise from above, area = 2 int hb dx (trapezoids)
     auto o = d.outline();

@@ -16,6 +16,7 @@ double hull_keel_depth(const HullForm& h, double x);         // T(x) >= 0, hull 
 double hull_bottom_z(const HullForm& h, double x);           // lowest z of the section (dome included)
 double hull_deck_half_breadth(const HullForm& h, double x);  // at the deck edge
 double hull_deck_height(const HullForm& h, double x);        // deck at side above the calm waterline
+double hull_max_deck_half_breadth(const HullForm& h);        // widest deck half-breadth (the camber's half beam)
 double hull_stem_z(const HullForm& h, double x);             // stem line above the WL, x >= lwl/2
 double hull_half_breadth(const HullForm& h, double x, double z);  // side of the hull at (x, z)
 double hull_x_aft(const HullForm& h);                        // transom (-lwl/2)

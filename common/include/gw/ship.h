@@ -44,13 +44,16 @@ struct DeckEdgePoint {
 
 // The deck region the deck-flow model covers (forward of the tracked bulkhead), given by
 // stations: at each x (increasing), the deck half-breadth and the deck-at-side height
-// above the calm waterline; between stations linear. Deck surface:
-//   z_deck(x, y) = z_side(x) + camber_m * (1 - (y / half_breadth(x))^2).
+// above the calm waterline; between stations linear. Deck surface: one round of beam (a
+// parabola of rise camber_m over the half beam b0) at every station, as a ship's deck is faired,
+// so a narrow station near the stem is nearly flat across:
+//   z_deck(x, y) = z_side(x) + camber_m * (half_breadth(x)^2 - y^2) / b0^2,  |y| <= half_breadth(x).
 struct DeckModel {
   std::vector<double> x;             // m, increasing, from the aft boundary to the stem
   std::vector<double> half_breadth;  // m, >= 0 (0 at a pointed stem)
   std::vector<double> z_side;        // m above calm waterline
-  double camber_m = 0;               // round-up of the beam at the centreline
+  double camber_m = 0;               // round of beam: rise at the centreline over the side at b0
+  double camber_half_beam_m = 0;     // b0: the hull's widest deck half-breadth (0: the widest station here)
   double x_aft_m = 0;                // aft end of the deck-flow domain (bulkhead line or open)
   std::vector<DeckWall> walls;       // bulwarks, bulkhead(s), house sides
   // Openings in the bulwarks (freeing ports): on one side (+1 port, -1 starboard), between
