@@ -205,6 +205,10 @@ struct RunArgs {
   bool linear = false, no_speed_keeper = false, no_autopilot = false, no_hull_lift = false, no_steady = false, no_disturbance = false;
   double kernel_s = 40, roll_ratio = -1, ramp_s = -1, soft_spring_s = 0, max_var_above = 0.5, max_memory_gb = 8;
   int fk_stations = 40, fk_girth = 10;
+  // Free-form case options (the case of a --study sets them) and the two a study run may
+  // override; kept to tell given from default.
+  std::vector<std::pair<std::string, CLI::Option*>> case_opts;
+  CLI::Option *duration_opt = nullptr, *dt_opt = nullptr;
 };
 
 PressureModel parse_pressure(const std::string& s) {
@@ -305,6 +309,9 @@ int run_motion(const RunArgs& a, const Provenance& prov_in) {
   bool have_sea = false;
   if (!a.study.empty()) {
     if (a.case_name.empty()) throw BadInput("command line", "case", "a case name with --study");
+    for (const auto& [name, opt] : a.case_opts)
+      if (opt->count() > 0)
+        throw BadInput("command line", name, "no --" + name + " with --study: the study's case sets it (drop --study for a free-form run)");
     Study study = load_study(a.study);
     SeaStateTable seas = load_seastates(study.seastates_file);
     const StudyCase found = find_case(study, seas, a.case_name);
@@ -317,6 +324,18 @@ int run_motion(const RunArgs& a, const Provenance& prov_in) {
     o.duration_s = sc->duration_s;
     o.dt_s = sc->time_step_s;
     echo += study.resolved + seas.resolved + ship->resolved;
+    // A quick look at one case (a shorter record, another step) without editing the study;
+    // the output then differs from the study's, so say so in the log and the echo.
+    if (a.duration_opt->count() > 0) {
+      spdlog::warn("--duration-s {} overrides the study's duration_s {} for this run", a.duration_s, o.duration_s);
+      echo += fmt::format("duration_s = {}  # --duration-s, overrides the study\n", a.duration_s);
+      o.duration_s = a.duration_s;
+    }
+    if (a.dt_opt->count() > 0) {
+      spdlog::warn("--dt-s {} overrides the study's time_step_s {} for this run", a.dt_s, o.dt_s);
+      echo += fmt::format("time_step_s = {}  # --dt-s, overrides the study\n", a.dt_s);
+      o.dt_s = a.dt_s;
+    }
     spdlog::info("case {}: {} in SS{} (Hs {:.2f} m, Tp {:.1f} s), {} kn, heading {} deg, seed {}", sc->name, ship->name,
                  sc->sea_state, sc->hs_m, sc->modal_period_s, sc->speed_kn, sc->heading_deg, sc->seed);
     configure_ship(*ship, hydro, sc->speed_ms, so, in, o, &echo);
@@ -396,17 +415,21 @@ void add_run(gw::StageApp& s, std::function<int()>& action) {
   c->add_option("--case", a->case_name, "case name, e.g. cg47_ss7_h150_u18");
   c->add_option("--hydro", a->hydro, "hydro.h5 of the ship (motion hydro)")->required();
   c->add_option("--out", a->out, "motion.h5 to write")->required();
-  c->add_option("--ship", a->ship, "ship file (free form, without --study)");
-  c->add_option("--hull-mesh", a->hull_mesh, "closed body mesh .gdf/.stl (free form, no ship file)");
-  c->add_option("--sea-state", a->sea_state, "sea state number (free form)");
-  c->add_option("--seastates", a->seastates, "sea-state table for --sea-state")->capture_default_str();
-  c->add_option("--heading-deg", a->heading_deg, "wave heading, deg (180 = head seas)")->capture_default_str();
-  c->add_option("--speed-kn", a->speed_kn, "forward speed, kn")->capture_default_str();
-  c->add_option("--duration-s", a->duration_s, "simulated time, s")->capture_default_str();
-  c->add_option("--dt-s", a->dt_s, "time step, s")->capture_default_str();
-  c->add_option("--seed", a->seed, "wave realisation seed (free form)")->capture_default_str();
-  c->add_option("--regular-wave-m", a->regular_a, "one regular wave of this amplitude instead of the sea, m");
-  c->add_option("--omega", a->regular_omega, "wave (not encounter) frequency of --regular-wave-m, rad/s");
+  auto free = [&](const std::string& name, CLI::Option* o) { a->case_opts.emplace_back(name, o); };
+  free("ship", c->add_option("--ship", a->ship, "ship file (free form, without --study)"));
+  free("hull-mesh", c->add_option("--hull-mesh", a->hull_mesh, "closed body mesh .gdf/.stl (free form, no ship file)"));
+  free("sea-state", c->add_option("--sea-state", a->sea_state, "sea state number (free form)"));
+  free("seastates", c->add_option("--seastates", a->seastates, "sea-state table for --sea-state")->capture_default_str());
+  free("heading-deg",
+       c->add_option("--heading-deg", a->heading_deg, "wave heading, deg (180 = head seas)")->capture_default_str());
+  free("speed-kn", c->add_option("--speed-kn", a->speed_kn, "forward speed, kn")->capture_default_str());
+  a->duration_opt = c->add_option("--duration-s", a->duration_s, "simulated time, s (with --study: overrides its duration_s)")
+                        ->capture_default_str();
+  a->dt_opt = c->add_option("--dt-s", a->dt_s, "time step, s (with --study: overrides its time_step_s)")->capture_default_str();
+  free("seed", c->add_option("--seed", a->seed, "wave realisation seed (free form)")->capture_default_str());
+  free("regular-wave-m",
+       c->add_option("--regular-wave-m", a->regular_a, "one regular wave of this amplitude instead of the sea, m"));
+  free("omega", c->add_option("--omega", a->regular_omega, "wave (not encounter) frequency of --regular-wave-m, rad/s"));
   c->add_option("--ramp-s", a->ramp_s, "ramp the waves in over this time, s (default 0)");
   c->add_flag("--no-autopilot", a->no_autopilot, "no rudder course keeper");
   c->add_flag("--no-speed-keeper", a->no_speed_keeper, "no surge speed keeper (thrust fixed at the calm-water resistance)");

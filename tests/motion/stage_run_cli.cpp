@@ -91,6 +91,24 @@ TEST(MotionRunCli, FreeFormRegularWaveWritesMotionV2) {
   EXPECT_NE(h.attr_string("/", "resolved_inputs").find("kernel_check"), std::string::npos);
 }
 
+// With --study the case sets ship, sea, heading and speed; --duration-s and --dt-s may shorten
+// or refine one run, and the log and the echoed inputs say so.
+TEST(MotionRunCli, StudyCaseTakesDurationOverride) {
+  fs::path out = dir() / "study_short.h5";
+  fs::remove(out);
+  auto r = run("run --study " + (src / "data/study.toml").string() + " --case cg47_ss7_h150_u18 --hydro " +
+                   cg47_hydro().string() + " --duration-s 8.5 --out " + out.string(),
+               "study_short");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("overrides the study's duration_s 1800"), std::string::npos) << r.err;
+  gw::h5::Reader h(out, "greenwater.motion");
+  gw::h5::Dims d;
+  auto t = h.read_f64("/time", &d, 1);
+  ASSERT_EQ(t.size(), 51u);  // 8.5 s / 0.17 s + 1
+  EXPECT_NEAR(t.back(), 8.5, 1e-9);
+  EXPECT_NE(h.attr_string("/", "resolved_inputs").find("duration_s = 8.5  # --duration-s"), std::string::npos);
+}
+
 TEST(MotionRunCli, DecayPrintsPeriodAndDamping) {
   fs::path out = dir() / "decay.h5";
   fs::remove(out);
