@@ -400,9 +400,9 @@ int run_motion(const RunArgs& a, const Provenance& prov_in) {
   write_motion(a.out, r.record, prov);
   const auto& tm = r.timing;
   spdlog::info("wrote {} ({} steps in {:.2f} s: {:.0f}x real time; Froude-Krylov {:.2f} s, memory {:.2f} s, output {:.2f} s; "
-               "{} hull vertices)",
+               "{} hull vertices, {:.0f} % of them summed per full evaluation)",
                a.out, tm.steps, tm.total_s, o.duration_s / std::max(tm.total_s, 1e-9), tm.fk_s, tm.memory_s, tm.output_s,
-               tm.hull_vertices);
+               tm.hull_vertices, 100.0 * tm.summed_fraction);
   return 0;
 }
 

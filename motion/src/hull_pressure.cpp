@@ -130,25 +130,87 @@ HullPressure::HullPressure(const gw::Mesh& mesh, double rho, double g) : rho_(rh
   x_.resize(nv), y_.resize(nv), z_.resize(nv), eta_.resize(nv), p_.resize(nv);
 }
 
+void HullPressure::select_vertices(const WaveSet& w, double t) {
+  const size_t nv = vb_.size();
+  // Bound constants of the second-order remainder: sum a k^2, sum a k |omega_e|, sum a omega_e^2.
+  double K2 = 0, KW = 0, W2 = 0;
+  for (size_t j = 0; j < w.n; ++j) {
+    const double a = std::abs(w.a[j]), k = w.k[j], we = std::abs(w.omega_e[j]);
+    K2 += a * k * k, KW += a * k * we, W2 += a * we * we;
+  }
+  need_.assign(nv, 0);
+  std::vector<uint8_t> unsure(nv, 1);
+  if (history_) {
+    for (size_t i = 0; i < nv; ++i) {
+      const double dx = x_[i] - xl_[i], dy = y_[i] - yl_[i], dt = t - tl_[i];
+      const double dr = std::sqrt(dx * dx + dy * dy), adt = std::abs(dt);
+      const double lin = el_[i] + exl_[i] * dx + eyl_[i] * dy + etl_[i] * dt;
+      const double rem = 0.5 * (K2 * dr * dr + 2.0 * KW * dr * adt + W2 * adt * adt);
+      // 1 mm covers the single-precision sums (relative 1e-6 of sum a) and the wet test's rounding.
+      unsure[i] = !(z_[i] > lin + rem + 1e-3);
+    }
+  }
+  for (const auto& tr : tri_)
+    if (unsure[tr[0]] || unsure[tr[1]] || unsure[tr[2]]) need_[tr[0]] = need_[tr[1]] = need_[tr[2]] = 1;
+  idx_.clear();
+  for (size_t i = 0; i < nv; ++i)
+    if (need_[i]) idx_.push_back(static_cast<uint32_t>(i));
+}
+
 HullForce HullPressure::integrate(const Eigen::Vector3d& origin, const Eigen::Matrix3d& R, const WaveSet* waves,
-                                  const double* psi, PressureModel model, const Eigen::Vector3d& about, bool reuse) {
+                                  const double* psi, PressureModel model, const Eigen::Vector3d& about, bool reuse,
+                                  double t) {
   const size_t nv = vb_.size();
   for (size_t i = 0; i < nv; ++i) {
     const Eigen::Vector3d r = origin + R * vb_[i];
     x_[i] = r.x(), y_[i] = r.y(), z_[i] = r.z();
   }
   const double rg = rho_ * g_;
+  // A vertex left out is dry: z - eta > 0 for every triangle test below.
+  constexpr double dry_eta = -1e300;
   if (waves && reuse) {
     if (!cached_) throw InternalError("HullPressure: reuse without a full evaluation");
     for (size_t i = 0; i < nv; ++i) {
+      if (skip_[i]) {
+        eta_[i] = dry_eta, p_[i] = 0.0;
+        continue;
+      }
       const double dx = x_[i] - xc_[i], dy = y_[i] - yc_[i], dz = z_[i] - zc_[i];
       const double* g = &gc_[5 * i];
       eta_[i] = etac_[i] + g[0] * dx + g[1] * dy;
       p_[i] = pc_[i] + g[2] * dx + g[3] * dy + g[4] * dz;
     }
   } else if (waves) {
+    const bool timed = std::isfinite(t);
+    if (timed) {
+      select_vertices(*waves, t);
+    } else {
+      idx_.resize(nv);
+      for (size_t i = 0; i < nv; ++i) idx_[i] = static_cast<uint32_t>(i);
+    }
+    const size_t m = idx_.size();
+    summed_ += double(m), offered_ += double(nv);
+    gx_.resize(m), gy_.resize(m), gz_.resize(m), geta_.resize(m), gp_.resize(m), ggrad_.resize(5 * m), getat_.resize(m);
+    for (size_t q = 0; q < m; ++q) gx_[q] = x_[idx_[q]], gy_[q] = y_[idx_[q]], gz_[q] = z_[idx_[q]];
+    wave_points(*waves, psi, gx_.data(), gy_.data(), gz_.data(), m, model, rg, geta_.data(), gp_.data(), ggrad_.data(),
+                timed ? getat_.data() : nullptr);
     gc_.resize(5 * nv);
-    wave_points(*waves, psi, x_.data(), y_.data(), z_.data(), nv, model, rg, eta_.data(), p_.data(), gc_.data());
+    skip_.assign(nv, 1);
+    if (timed && !history_) {
+      tl_.resize(nv), xl_.resize(nv), yl_.resize(nv), el_.resize(nv), exl_.resize(nv), eyl_.resize(nv), etl_.resize(nv);
+    }
+    for (size_t i = 0; i < nv; ++i) eta_[i] = dry_eta, p_[i] = 0.0;
+    for (size_t q = 0; q < m; ++q) {
+      const size_t i = idx_[q];
+      skip_[i] = 0;
+      eta_[i] = geta_[q], p_[i] = gp_[q];
+      for (int c = 0; c < 5; ++c) gc_[5 * i + c] = ggrad_[5 * q + c];
+      if (timed) {
+        tl_[i] = t, xl_[i] = x_[i], yl_[i] = y_[i], el_[i] = geta_[q];
+        exl_[i] = ggrad_[5 * q], eyl_[i] = ggrad_[5 * q + 1], etl_[i] = getat_[q];
+      }
+    }
+    history_ = timed;
     xc_ = x_, yc_ = y_, zc_ = z_, etac_ = eta_, pc_ = p_;
     cached_ = true;
   } else {

@@ -188,7 +188,8 @@ class Model {
     Vec3 origin, P;  // seakeeping position of the body origin and of the reference point
   };
   Pose pose(const Vec6& q) const;
-  Vec6 hydrostatic_fk(const Vec6& q, const double* psi, bool waves, bool reuse = false);
+  Vec6 hydrostatic_fk(const Vec6& q, const double* psi, bool waves, bool reuse = false,
+                      double t = std::numeric_limits<double>::quiet_NaN());
   void history_sums(size_t n);
   Eigen::VectorXd derivative(double t, int stage_c2, const Eigen::VectorXd& y, bool reuse);
   void radiated_disturbance(MotionRecord& m);
@@ -511,9 +512,9 @@ Model::Pose Model::pose(const Vec6& q) const {
   return p;
 }
 
-Vec6 Model::hydrostatic_fk(const Vec6& q, const double* psi, bool waves, bool reuse) {
+Vec6 Model::hydrostatic_fk(const Vec6& q, const double* psi, bool waves, bool reuse, double t) {
   const Pose ps = pose(q);
-  HullForce hf = hull_->integrate(ps.origin, ps.R, waves ? &ramped_ : nullptr, psi, o_.pressure, ps.P, reuse);
+  HullForce hf = hull_->integrate(ps.origin, ps.R, waves ? &ramped_ : nullptr, psi, o_.pressure, ps.P, reuse, t);
   const Vec3 W(0, 0, -h_.mass * h_.g);
   const Vec3 rG = ps.origin + ps.R * h_.cog;
   const Vec3 F = hf.force + W;
@@ -623,7 +624,10 @@ Eigen::VectorXd Model::derivative(double t, int ci, const Eigen::VectorXd& y, bo
       for (size_t j = 0; j < ship_.padded; ++j) ramped_.a[j] = rt * ship_.a[j];
       ramped_.af.assign(ramped_.a.begin(), ramped_.a.end());
     }
-    Q += hydrostatic_fk(q, psi_ship_.data(), true, reuse && !o_.exact_stages);
+    // The time lets the hull sum skip certainly dry vertices; only once the amplitudes are
+    // final (after the ramp), as its bound assumes.
+    Q += hydrostatic_fk(q, psi_ship_.data(), true, reuse && !o_.exact_stages,
+                        rt == 1.0 ? t : std::numeric_limits<double>::quiet_NaN());
   } else {
     Q -= h_.C * (q - q_eq_);
   }
@@ -868,6 +872,7 @@ TdResult Model::run() {
   m.g = h_.g;
   m.rho = h_.rho;
   timing_.steps = n_steps_;
+  if (hull_) timing_.summed_fraction = hull_->summed_fraction();
   timing_.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   res.timing = timing_;
   res.q_eq = q_eq_;

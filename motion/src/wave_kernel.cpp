@@ -181,14 +181,16 @@ void wave_surface_kinematics(const WaveSet& w, const double* psi, const double* 
 }
 
 void wave_points(const WaveSet& w, const double* psi, const double* x, const double* y, const double* z, size_t n,
-                 PressureModel model, double rho_g, double* eta, double* p, double* grad) {
+                 PressureModel model, double rho_g, double* eta, double* p, double* grad, double* eta_t) {
   const float* kx = w.kxf.data();
   const float* ky = w.kyf.data();
   const float* kk = w.kf.data();
   const float* a = w.af.data();
   const size_t nc = w.padded, nb = nc / 8;
-  std::vector<float> psf(psi, psi + nc), cw(nc), sw(nc);
+  std::vector<float> psf(psi, psi + nc), cw(nc), sw(nc), awe(nc);
+  for (size_t j = 0; j < nc; ++j) awe[j] = static_cast<float>(w.a[j] * w.omega_e[j]);
   const float* ps = psf.data();
+  const float* aw = awe.data();
   float* cb = cw.data();
   float* sb = sw.data();
   for (size_t i = 0; i < n; ++i) {
@@ -198,7 +200,7 @@ void wave_points(const WaveSet& w, const double* psi, const double* x, const dou
       // The elevation sums first; the pressure sums only where they are used: below the calm
       // level (above it e^{k min(z,0)} = 1 and the pressure sums equal the elevation sums,
       // bit for bit) and below the local surface (a dry point takes the hydrostatic continuation).
-      v8f ve{}, vex{}, vey{};
+      v8f ve{}, vex{}, vey{}, vet{};
       for (size_t b = 0; b < nb; ++b) {
         const size_t j = 8 * b;
         const v8f kxv = load8(kx + j), kyv = load8(ky + j), av = load8(a + j);
@@ -210,8 +212,10 @@ void wave_points(const WaveSet& w, const double* psi, const double* x, const dou
         ve += ac;
         vex -= kxv * as;
         vey -= kyv * as;
+        if (eta_t) vet += load8(aw + j) * s;
       }
       e = hsum(ve), ex = hsum(vex), ey = hsum(vey);
+      if (eta_t) eta_t[i] = hsum(vet);
       if (!(zi < 0.0f) || !(zi <= e)) {
         P = e, Px = ex, Py = ey, Pz = 0;  // constant extension above the calm level
       } else {
@@ -228,7 +232,7 @@ void wave_points(const WaveSet& w, const double* psi, const double* x, const dou
         P = hsum(vP), Px = hsum(vPx), Py = hsum(vPy), Pz = hsum(vPz);
       }
     } else {
-      v8f ve{}, vex{}, vey{};
+      v8f ve{}, vex{}, vey{}, vet{};
       for (size_t b = 0; b < nb; ++b) {
         const size_t j = 8 * b;
         const v8f av = load8(a + j);
@@ -240,8 +244,10 @@ void wave_points(const WaveSet& w, const double* psi, const double* x, const dou
         ve += ac;
         vex -= load8(kx + j) * as;
         vey -= load8(ky + j) * as;
+        if (eta_t) vet += load8(aw + j) * s;
       }
       e = hsum(ve), ex = hsum(vex), ey = hsum(vey);
+      if (eta_t) eta_t[i] = hsum(vet);
       const v8f zs = splat(zi - e < 0.0f ? zi - e : 0.0f);
       v8f vP{}, vPx{}, vPy{}, vPk{};
       for (size_t b = 0; b < nb; ++b) {

@@ -68,8 +68,9 @@ TEST(WaveKernel, PointsMatchSeaEvaluate) {
     EXPECT_NEAR(grad[5 * i + 1], (E(xs[i], ys[i] + h) - E(xs[i], ys[i] - h)) / (2 * h), 1e-4);
     EXPECT_NEAR(grad[5 * i + 2], (P(xs[i] + h, ys[i], zs[i]) - P(xs[i] - h, ys[i], zs[i])) / (2 * h), 2.0);
     EXPECT_NEAR(grad[5 * i + 3], (P(xs[i], ys[i] + h, zs[i]) - P(xs[i], ys[i] - h, zs[i])) / (2 * h), 2.0);
-    if (std::abs(zs[i]) > 2 * h)
+    if (std::abs(zs[i]) > 2 * h) {
       EXPECT_NEAR(grad[5 * i + 4], (P(xs[i], ys[i], zs[i] + h) - P(xs[i], ys[i], zs[i] - h)) / (2 * h), 2.0);
+    }
   }
   // Wheeler: the pressure vanishes on the surface itself.
   double zsurf[4];
@@ -77,4 +78,33 @@ TEST(WaveKernel, PointsMatchSeaEvaluate) {
   double eta2[4], p2[4];
   wave_points(w, psi.data(), xs, ys, zsurf, 4, PressureModel::wheeler, rho * g, eta2, p2, nullptr);
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(p2[i], 0.0, 1e-4 * rho * g);
+}
+
+// d eta/dt at fixed points (the hull sum's dry-vertex bound continues eta with it) against a
+// central difference in time of the double-precision reference.
+TEST(WaveKernel, ElevationRateMatchesTimeDifference) {
+  gw::sea::SeaParams p;
+  p.spectrum.hs_m = 7.5;
+  p.spectrum.tp_s = 15;
+  p.heading_rad = 2.6;
+  p.speed_ms = 9.3;
+  p.n_components = 53;
+  p.seed = 3;
+  gw::sea::Sea sea(p);
+  WaveSet w;
+  for (const auto& c : sea.components())
+    w.add(c.k * std::cos(c.direction), c.k * std::sin(c.direction), c.k, c.amplitude, c.omega, c.omega_e, c.phase);
+  w.finish();
+  const double t = 777.7, h = 1e-3;
+  std::vector<double> psi(w.padded);
+  wave_phases(w, t, psi.data());
+  const double xs[] = {-60, 0, 45, 80}, ys[] = {-7, 0, 5, 1}, zs[] = {-6, 0.5, 2, 9};
+  double eta[4], pr[4], rate[4];
+  for (auto model : {PressureModel::extrapolation, PressureModel::wheeler}) {
+    wave_points(w, psi.data(), xs, ys, zs, 4, model, 1025 * 9.81, eta, pr, nullptr, rate);
+    for (int i = 0; i < 4; ++i) {
+      const double ref = (sea.elevation(xs[i], ys[i], t + h) - sea.elevation(xs[i], ys[i], t - h)) / (2 * h);
+      EXPECT_NEAR(rate[i], ref, 1e-4) << i;  // single precision: ~1e-6 of sum a omega_e
+    }
+  }
 }

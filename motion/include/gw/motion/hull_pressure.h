@@ -4,6 +4,8 @@
 // vertex values, exact for the hydrostatic part). docs/motion-run.md §Froude-Krylov.
 #pragma once
 #include <array>
+#include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -32,11 +34,23 @@ class HullPressure {
   // reuse = true: the wave at each vertex is not summed again but continued to first order
   // from the last full evaluation (same time, vertices moved by |dr| << wavelength: error
   // O((k dr)^2)); the time integrator uses it for RK stages that share a time.
+  //
+  // t (s), finite: the time of psi, with the same amplitudes as every earlier call that gave a
+  // finite t. A full evaluation then sums the waves only at the vertices that may be wet or
+  // belong to a triangle that may be: a vertex is certainly dry when it stands above its
+  // elevation continued from its last evaluation (value, slope, rate) by more than the
+  // second-order remainder bound 1/2 sum a (k |dr| + |omega_e| dt)^2 plus 1 mm. The triangles
+  // of certainly dry vertices carry no load either way, so the force is the same. NaN: every
+  // vertex, and no history kept.
   HullForce integrate(const Eigen::Vector3d& origin, const Eigen::Matrix3d& R, const WaveSet* waves,
-                      const double* psi, PressureModel model, const Eigen::Vector3d& about, bool reuse = false);
+                      const double* psi, PressureModel model, const Eigen::Vector3d& about, bool reuse = false,
+                      double t = std::numeric_limits<double>::quiet_NaN());
+  // Vertices summed / offered over all full evaluations with waves (for the run's log).
+  double summed_fraction() const { return offered_ > 0 ? summed_ / offered_ : 1.0; }
 
 
  private:
+  void select_vertices(const WaveSet& w, double t);  // idx_: the vertices to sum (see integrate)
   std::vector<Eigen::Vector3d> vb_;   // body-frame vertices
   std::vector<std::array<int, 3>> tri_;
   std::vector<double> w_;             // triangle weights (1, or 1/2 for each split of a quad)
@@ -46,6 +60,14 @@ class HullPressure {
   // last full evaluation: positions, values and gradients (5 per vertex)
   std::vector<double> xc_, yc_, zc_, etac_, pc_, gc_;
   bool cached_ = false;
+  // Per vertex, its last evaluation with a finite t: time, position, elevation, slope, rate;
+  // skip_: not summed in the last full evaluation (certainly dry).
+  std::vector<double> tl_, xl_, yl_, el_, exl_, eyl_, etl_;
+  std::vector<uint8_t> skip_, need_;
+  bool history_ = false;
+  std::vector<uint32_t> idx_;
+  std::vector<double> gx_, gy_, gz_, geta_, gp_, ggrad_, getat_;  // gathered points
+  double summed_ = 0, offered_ = 0;
 };
 
 }  // namespace gw::motion

@@ -39,8 +39,9 @@ void wave_phases(const WaveSet& w, double t, double* psi);
 // At n points (seakeeping frame): eta[i], the total pressure p[i] (Pa) of the model and, when
 // grad is not null, grad[5 i ..] = (d eta/dx, d eta/dy, dp/dx, dp/dy, dp/dz) for first-order
 // updates to nearby points. psi from wave_phases at the same t.
+// eta_t, when not null: d eta/dt at each (fixed) point, sum a omega_e sin(theta).
 void wave_points(const WaveSet& w, const double* psi, const double* x, const double* y, const double* z, size_t n,
-                 PressureModel model, double rho_g, double* eta, double* p, double* grad);
+                 PressureModel model, double rho_g, double* eta, double* p, double* grad, double* eta_t = nullptr);
 
 // Elevation and the Airy water-particle velocity at the calm surface (earth-referenced,
 // horizontal along each component's direction of travel), double precision: vel[3 i + c].
