@@ -63,10 +63,11 @@ int main() {
   std::vector<double> time(nt), ftime(nf);
   for (size_t k = 0; k < nt; ++k) time[k] = 0.1 * double(k);
   for (size_t k = 0; k < nf; ++k) ftime[k] = 0.5 * double(k);
-  const double raw_mb = double(3 * field.size() + 3 * series.size()) * 4 / 1e6;
+  const double raw_mb = double(3 * field.size() + series.size()) * 4 / 1e6;
 
-  // A deck run's datasets at these sizes (deckflow/src/output.cpp): three depth fields, three
-  // deck panel series, and the small required rest of greenwater.deckflow.
+  // A deck run's datasets at these sizes (deckflow/src/output.cpp): three depth fields, the deck
+  // pressure series (schema version 3 stores no deck force or wetted area), and the small
+  // required rest of greenwater.deckflow.
   std::vector<double> gx(nx), gy(ny), zb(ny * nx, 0.0), area(np, 0.25), ctr(np * 3, 0.0), nrm(np * 3, 0.0);
   std::vector<uint8_t> mask(ny * nx, 1), flag(nt, 0);
   std::vector<int32_t> subs(nt, 1);
@@ -88,8 +89,7 @@ int main() {
       w.write("/surfaces/deck/panel_area", area);
       w.write("/surfaces/deck/panel_center", ctr.data(), {np, 3});
       w.write("/surfaces/deck/panel_normal", nrm.data(), {np, 3});
-      for (const char* d : {"/surfaces/deck/pressure", "/surfaces/deck/force", "/surfaces/deck/wetted_area"})
-        w.write(d, series.data(), {nt, np}, true);
+      w.write("/surfaces/deck/pressure", series.data(), {nt, np}, true);
       for (const char* d : {"/budget/volume", "/budget/inflow", "/budget/outflow", "/budget/clipped",
                             "/budget/film_drained", "/validity/max_depth", "/validity/min_gn"})
         w.write(d, time);
@@ -105,8 +105,7 @@ int main() {
       gw::h5::Reader r(path, "greenwater.deckflow");
       double sum = 0;
       for (const char* d : {"/fields/h", "/fields/hu", "/fields/hv"}) sum += r.read_f32(d)[nf * ny * nx / 2];
-      for (const char* d : {"/surfaces/deck/pressure", "/surfaces/deck/force", "/surfaces/deck/wetted_area"})
-        sum += r.read_f32_or_f64(d)[nt * np / 2];
+      sum += r.read_f32_or_f64("/surfaces/deck/pressure")[nt * np / 2];
       if (sum == -1) std::printf("unexpected\n");
     }
     r_wall = std::min(r_wall, wall() - w1), r_cpu = std::min(r_cpu, cpu() - c1);

@@ -64,7 +64,7 @@ SCHEMAS = {
     "greenwater.loads": (1, "make -f Makefile.pipeline loads"),
     "greenwater.structcheck": (1, "make -f Makefile.pipeline structcheck"),
     "greenwater.motion": ((1, 2), "make -f Makefile.pipeline motion"),  # v2 (motion run) adds fields only
-    "greenwater.deckflow": (2, "make -f Makefile.pipeline deckflow"),
+    "greenwater.deckflow": ((2, 3), "make -f Makefile.pipeline deckflow"),  # v3 drops derived series only
 }
 HYDROSTATICS_TARGET = "make -f Makefile.pipeline hydrostatics"
 

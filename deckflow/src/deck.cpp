@@ -126,10 +126,6 @@ void MotionEnvironment::edge(double t, double* elev, double* vx, double* vy) con
   }
 }
 
-Eigen::Vector3d MotionEnvironment::point_acceleration(size_t k, const Eigen::Vector3d& r) const {
-  return ab_[k] + m_.alpha[k].cross(r) + m_.omega[k].cross(m_.omega[k].cross(r));
-}
-
 // Outside its stations the deck has no breadth (DeckModel's own interpolation holds the end values).
 double deck_half_breadth(const DeckModel& d, double x) {
   if (x < d.x.front() || x > d.x.back()) return 0.0;
@@ -456,26 +452,21 @@ DeckRunResult run_deck(const DeckModel& deck, const fs::path& motion_file, const
   for (size_t n = 0; n < dom.wall_panels.size(); ++n) names.push_back(fmt::format("face{}", n));
   rec.write(w, opt.ship_name.empty() ? mi.ship : opt.ship_name, names);
   const size_t nt = mi.n_time(), np = mi.n_point();
-  std::vector<double> pts, nrm, acc(nt * np * 3), geff(nt * np * 3);
+  std::vector<double> pts, nrm;
   for (size_t q = 0; q < np; ++q) {
     for (int c = 0; c < 3; ++c) pts.push_back(mi.points[q][c]);
     nrm.push_back(mi.normal[q].x()), nrm.push_back(mi.normal[q].y());
   }
   std::vector<uint8_t> sub(nt * np);
-  for (size_t k = 0; k < nt; ++k)
-    for (size_t q = 0; q < np; ++q) {
-      const Eigen::Vector3d a = env.point_acceleration(k, mi.points[q]);
-      const Eigen::Vector3d ge = env.gravity_body(k) - a;
-      for (int c = 0; c < 3; ++c) acc[(k * np + q) * 3 + c] = a[c], geff[(k * np + q) * 3 + c] = ge[c];
-      sub[k * np + q] = mi.rel_elev[k * np + q] > 0 ? 1 : 0;
-    }
+  for (size_t k = 0; k < nt * np; ++k) sub[k] = mi.rel_elev[k] > 0 ? 1 : 0;
+  // The deck-edge point accelerations and effective gravity are not written (schema version 3):
+  // they follow from /body and the points (loads computes them so), and in f64 they took 8 % of
+  // a ship run's file.
   w.write("/deck_edge/points", pts.data(), {np, 3});
   w.write("/deck_edge/side", mi.side);
   w.write("/deck_edge/normal", nrm.data(), {np, 2});
   w.write("/deck_edge/relative_elevation", mi.rel_elev.data(), {nt, np}, true);
   w.write("/deck_edge/submerged", sub.data(), {nt, np}, true);
-  w.write("/deck_edge/acceleration", acc.data(), {nt, np, 3}, true);
-  w.write("/deck_edge/effective_gravity", geff.data(), {nt, np, 3}, true);
   auto flat = [](const std::vector<Eigen::Vector3d>& v) {
     std::vector<double> o;
     for (auto& e : v) o.insert(o.end(), {e.x(), e.y(), e.z()});

@@ -106,25 +106,24 @@ RunSize estimate_run(const Domain& d, size_t n_time, int field_every, size_t n_e
   for (uint8_t f : d.fluid) ndeck += f ? 1 : 0;
   const double nwall = double(d.wall_panels.size()), np = double(n_edge_points);
   const double f4 = 4, f8 = 8;
-  // Output: fields h, hu, hv, velocity (3); deck force, pressure, wetted area; four wall
-  // series; deck-edge copies (relative elevation, acceleration, effective gravity: 7 f64, one
-  // u8); body (12 f64) and budget/validity (about 10 f64) per time.
-  const double fields = nf * ncell * 6 * f4, deck = nt * ndeck * 3 * f4, walls = nt * nwall * 4 * f4;
-  const double edge = nt * np * (7 * f8 + 1), per_time = nt * 22 * f8;
+  // Output (schema version 3): fields h, hu, hv, velocity (3); the deck pressure; two wall
+  // series (pressure, wetted area); the deck-edge relative elevation (f64) and submerged flag
+  // (u8); body (12 f64) and budget/validity (about 10 f64) per time.
+  const double fields = nf * ncell * 6 * f4, deck = nt * ndeck * f4, walls = nt * nwall * 2 * f4;
+  const double edge = nt * np * (f8 + 1), per_time = nt * 22 * f8;
   RunSize r;
   r.output_bytes = fields + deck + walls + edge + per_time + ncell * 8 * f8;
-  // Memory: the Recorder keeps the fields (3 f32) and the panel maxima (f64); the motion input
-  // holds 8 f64 per time and point (relative elevation, water velocity, relative velocity,
-  // interpolated forcing) and the write keeps 6 more (edge acceleration, effective gravity) and
-  // the largest f32 buffer (velocity field or a panel series); the solver about 40 f64 per
-  // padded cell.
-  const double rec = nf * ncell * 3 * f4 + nt * (ndeck + 2 * nwall) * f8 + nt * 20 * f8;
-  const double motion = nt * np * 14 * f8 + nt * 24 * f8;
-  const double wbuf = std::max(nf * ncell * 3 * f4, nt * std::max(ndeck, nwall) * f4);
+  // Memory: the Recorder keeps the fields (3 f32), the deck pressure (f32) and the wall maxima
+  // (2 f64); the motion input holds 8 f64 per time and point (relative elevation, water
+  // velocity, relative velocity, interpolated forcing) and the write the largest f32 buffer
+  // (velocity field or a wall series); the solver about 40 f64 per padded cell.
+  const double rec = nf * ncell * 3 * f4 + nt * ndeck * f4 + nt * 2 * nwall * f8 + nt * 20 * f8;
+  const double motion = nt * np * 8 * f8 + nt * 24 * f8;
+  const double wbuf = std::max(nf * ncell * 3 * f4, nt * nwall * f4);
   const double solver = double(d.nx + 4) * double(d.ny + 4) * 40 * f8;
   r.memory_bytes = rec + motion + wbuf + solver;
   r.detail = fmt::format("{:.0f} times x {:.0f} deck cells, {:.0f} stored fields of {} x {} cells; output: fields "
-                         "{:.3g} GB, deck panel series {:.3g} GB, wall series {:.3g} GB, deck-edge copies {:.3g} GB; "
+                         "{:.3g} GB, deck pressure {:.3g} GB, wall series {:.3g} GB, deck-edge copies {:.3g} GB; "
                          "memory: recorded fields and maxima {:.3g} GB, motion input {:.3g} GB, write buffer {:.3g} GB",
                          nt, ndeck, nf, d.nx, d.ny, fields / 1e9, deck / 1e9, walls / 1e9, edge / 1e9, rec / 1e9,
                          motion / 1e9, wbuf / 1e9);
@@ -154,7 +153,7 @@ Recorder::Recorder(const Solver& s, int field_every, size_t n_time)
   t_.reserve(n_time);
   ft_.reserve(nfield);
   for (auto* v : {&fh_, &fhu_, &fhv_}) v->reserve(nfield * ncell);
-  deck_f_.reserve(n_time * s.deck_cells().size());
+  deck_p_.reserve(n_time * s.deck_cells().size());
   wall_f_.reserve(n_time * nwall);
   wall_w_.reserve(n_time * nwall);
   for (auto* v : {&vol_, &in_, &out_, &clip_, &film_, &maxd_, &mingn_}) v->reserve(n_time);
@@ -176,7 +175,10 @@ void Recorder::record() {
     }
   }
   t_.push_back(s_.time());
-  deck_f_.insert(deck_f_.end(), s_.deck_force_max().begin(), s_.deck_force_max().end());
+  // Deck pressure = force / cell area, rounded once to f32 here (what the file stores): half the
+  // memory of the double maxima and no second pass on write.
+  const double A = d.dx * d.dy;
+  for (double f : s_.deck_force_max()) deck_p_.push_back(float(f / A));
   wall_f_.insert(wall_f_.end(), s_.wall_force_max().begin(), s_.wall_force_max().end());
   wall_w_.insert(wall_w_.end(), s_.wall_wetted_at_max().begin(), s_.wall_wetted_at_max().end());
   vol_.push_back(s_.volume());
@@ -189,7 +191,6 @@ void Recorder::record() {
   dex_.push_back(st.depth_exceeded ? 1 : 0);
   gnn_.push_back(st.gn_nonpositive ? 1 : 0);
   subs_.push_back(int32_t(st.substeps));
-  (void)d;
 }
 
 double Recorder::mass_error() const {
@@ -217,8 +218,8 @@ void Recorder::write(h5::Writer& w, const std::string& case_name,
   w.write("/fields/hu", fhu_.data(), {nf, ny, nx}, true);
   w.write("/fields/hv", fhv_.data(), {nf, ny, nx}, true);
   w.write("/grid/node_xyz", deck_node_xyz(d).data(), {ny + 1, nx + 1, 3});
-  // One f32 buffer serves the velocity field and then every panel series (each value the double
-  // result rounded once).
+  // One f32 buffer serves the velocity field and then the wall panel series (each value the
+  // double result rounded once).
   std::vector<float> buf(fh_.size() * 3);
   {
     // Velocity relative to the deck (u, v, 0) for viewers: hu/h, hv/h, 0 where no momentum is
@@ -253,12 +254,10 @@ void Recorder::write(h5::Writer& w, const std::string& case_name,
     w.write("/surfaces/deck/panel_area", area);
     w.write("/surfaces/deck/panel_center", ctr.data(), {np, 3});
     w.write("/surfaces/deck/panel_normal", nrm.data(), {np, 3});
-    auto F = [&](size_t k, size_t q) { return deck_f_[k * np + q]; };
-    series("/surfaces/deck/force", np, F);
-    series("/surfaces/deck/pressure", np, [&](size_t k, size_t q) { return F(k, q) / A; });
-    series("/surfaces/deck/wetted_area", np, [&](size_t k, size_t q) { return F(k, q) > 0 ? A : 0.0; });
-    // No deck pressure_wetted: a wet cell is wetted over its full area, so it would repeat
-    // pressure bit for bit (a quarter of a ship run's file; schema note).
+    w.write("/surfaces/deck/pressure", deck_p_.data(), {nt, np}, true);
+    // Pressure only (schema version 3): the force is pressure x area and a wet cell is wetted
+    // over its full area, so force, wetted area and pressure_wetted would repeat it (force alone
+    // was a third of a ship run's file).
   }
   const size_t nw = d.wall_panels.size();
   for (size_t g = 1; g < d.groups.size(); ++g) {
@@ -281,10 +280,9 @@ void Recorder::write(h5::Writer& w, const std::string& case_name,
     w.write(base + "panel_normal", nrm.data(), {np, 3});
     auto F = [&](size_t k, size_t q) { return wall_f_[k * nw + idx[q]]; };
     auto W = [&](size_t k, size_t q) { return wall_w_[k * nw + idx[q]]; };
-    series(base + "force", np, F);
+    // Not force (pressure x area) nor pressure_wetted (force / wetted area): schema version 3.
     series(base + "pressure", np, [&](size_t k, size_t q) { return area[q] > 0 ? F(k, q) / area[q] : 0.0; });
     series(base + "wetted_area", np, W);
-    series(base + "pressure_wetted", np, [&](size_t k, size_t q) { return W(k, q) > 0 ? F(k, q) / W(k, q) : 0.0; });
     if (names.size() == np) w.write(base + "panel_name", names);
   }
   w.write("/budget/volume", vol_);

@@ -25,7 +25,7 @@ namespace {
 struct Group {
   std::string name;
   size_t n_panel = 0;
-  std::vector<double> area, center, normal, pressure, force;  // row-major as in the file
+  std::vector<double> area, center, normal, pressure;  // row-major as in the file
   // results
   std::vector<double> normal_force, force_vector, max_pressure;
   std::vector<int32_t> max_panel;
@@ -207,7 +207,8 @@ int run(const Options& o) {
   if (!(o.peaks.threshold_fraction > 0 && o.peaks.threshold_fraction < 1))
     throw BadInput("command line", "--threshold-fraction", "a fraction in (0, 1)");
   const std::string rebuild = "make -f Makefile.pipeline deckflow";
-  // Version 1 stored the panel series as f64, version 2 as f32: read_f32_or_f64 serves both.
+  // Version 1 stored the panel series as f64, versions 2 and 3 as f32: read_f32_or_f64 serves
+  // all. Versions 1 and 2 also stored the force; it is not read (see below).
   h5::Reader in(o.deckflow, "greenwater.deckflow", 1);
   const fs::path& f = o.deckflow;
   h5::Dims td;
@@ -251,16 +252,13 @@ int run(const Options& o) {
     in.expect_dims(b + "/panel_center", {np, 3});
     in.expect_dims(b + "/panel_normal", {np, 3});
     in.expect_dims(b + "/pressure", {nt, np});
-    in.expect_dims(b + "/force", {nt, np});
     gr.center = in.read_f64(b + "/panel_center");
     gr.normal = in.read_f64(b + "/panel_normal");
     gr.pressure = in.read_f32_or_f64(b + "/pressure");
-    gr.force = in.read_f32_or_f64(b + "/force");
     for (const auto& [ds, v] : {std::pair<std::string, const std::vector<double>*>{"/panel_area", &gr.area},
                                 {"/panel_center", &gr.center},
                                 {"/panel_normal", &gr.normal},
-                                {"/pressure", &gr.pressure},
-                                {"/force", &gr.force}})
+                                {"/pressure", &gr.pressure}})
       check_finite(f, b + ds, *v);
     groups.push_back(std::move(gr));
   }
@@ -277,7 +275,10 @@ int run(const Options& o) {
       int32_t imax = -1;
       double pmax = 0;
       for (size_t i = 0; i < np; ++i) {
-        const double fi = gr.force[t * np + i];
+        // The panel force is pressure x full panel area (its definition in the schema), in every
+        // version: the same run gives the same loads from a file with or without the stored
+        // force (versions 1-2 stored it, rounded once from the same double as the pressure).
+        const double fi = gr.pressure[t * np + i] * gr.area[i];
         fn += fi;
         fx -= fi * gr.normal[3 * i];
         fy -= fi * gr.normal[3 * i + 1];

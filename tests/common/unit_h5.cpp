@@ -197,25 +197,25 @@ TEST(H5, StringDatasetsRoundTrip) {
 }
 
 TEST(H5, ReadF32OrF64) {
-  // greenwater.deckflow v2 stores panel series as f32: read_f32_or_f64 returns them as double
+  // greenwater.deckflow (v2 on) stores panel series as f32: read_f32_or_f64 returns them as double
   // (exactly: every float is a double), reads f64 datasets alike, and refuses integers.
   fs::path f = tmpdir() / "f32.h5";
   const std::vector<float> v = {0.0f, 1.0f / 3.0f, 1.5e-30f, 3.4e38f, -2.5f, 7.0f};
   {
     gw::h5::Writer w(f, "greenwater.deckflow", prov());
-    w.write("/surfaces/deck/force", v.data(), {3, 2}, true);
+    w.write("/surfaces/deck/pressure", v.data(), {3, 2}, true);
     w.write("/time", std::vector<double>{0.1, 0.2, 1.0 / 3.0});
     fill_required(w);
     w.commit();
   }
   gw::h5::Reader r(f, "greenwater.deckflow");
   gw::h5::Dims d;
-  const auto x = r.read_f32_or_f64("/surfaces/deck/force", &d, 2);
+  const auto x = r.read_f32_or_f64("/surfaces/deck/pressure", &d, 2);
   EXPECT_EQ(d, (gw::h5::Dims{3, 2}));
   ASSERT_EQ(x.size(), v.size());
   for (size_t k = 0; k < v.size(); ++k) EXPECT_EQ(x[k], double(v[k])) << k;
   EXPECT_EQ(r.read_f32_or_f64("/time"), (std::vector<double>{0.1, 0.2, 1.0 / 3.0}));
-  EXPECT_THROW(r.read_f32_or_f64("/surfaces/deck/force", nullptr, 1), gw::BadFile);  // rank
+  EXPECT_THROW(r.read_f32_or_f64("/surfaces/deck/pressure", nullptr, 1), gw::BadFile);  // rank
   EXPECT_THROW(r.read_f32_or_f64("/validity/substeps"), gw::BadFile);                // i32
   EXPECT_THROW(r.read_f32_or_f64("/no/such"), gw::BadFile);
   try {

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <filesystem>
 
-#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include "gw/deckflow/deck.h"
@@ -52,10 +51,16 @@ TEST(StageMotion, HeaveAndPitchInHeadWave) {
   gw::h5::Dims d;
   auto t = f.read_f64("/time");
   EXPECT_EQ(t.size(), 161u);
-  auto deckF = f.read_f32_or_f64("/surfaces/deck/force", &d, 2);
-  auto bhF = f.read_f32_or_f64("/surfaces/bulkhead/force");
-  auto bwF = f.read_f32_or_f64("/surfaces/bulwark_port/force");
-  auto bwS = f.read_f32_or_f64("/surfaces/bulwark_stbd/force");
+  // Panel forces = pressure x panel area (schema version 3 stores no force).
+  auto force = [&](const std::string& g) {
+    auto p = f.read_f32_or_f64("/surfaces/" + g + "/pressure", &d, 2);
+    const auto A = f.read_f64("/surfaces/" + g + "/panel_area");
+    EXPECT_EQ(d[1], A.size()) << g;
+    for (size_t k = 0; k < p.size(); ++k) p[k] *= A[k % A.size()];
+    return p;
+  };
+  auto bhF = force("bulkhead"), bwF = force("bulwark_port"), bwS = force("bulwark_stbd");
+  auto deckF = force("deck");
   double mdeck = 0, mbh = 0, mport = 0, mstbd = 0;
   for (double v : deckF) mdeck = std::max(mdeck, v);
   for (double v : bhF) mbh = std::max(mbh, v);
@@ -84,36 +89,45 @@ TEST(StageMotion, HeaveAndPitchInHeadWave) {
   for (size_t pos = 0; (pos = xdmf.find("<Time Value=", pos)) != std::string::npos; ++pos) ++n_times;
   EXPECT_EQ(n_times, ft.size());
   EXPECT_NE(xdmf.find(fmt::format("<Time Value=\"{:.17g}\"/>", ft.back())), std::string::npos);
-  // Schema v2: panel series in single precision, each rounded once from the same double, so
-  // pressure and force / area agree to two roundings (2^-23); no deck pressure_wetted.
-  for (const char* ds : {"/surfaces/deck/force", "/surfaces/deck/pressure", "/surfaces/bulkhead/pressure_wetted"}) {
+  // Schema v3: the panel series in single precision, and nothing that is a product of stored
+  // data (docs/study.md, "Disk footprint"): no force (= pressure x area), no deck wetted area or
+  // pressure_wetted, no deck-edge accelerations or effective gravity (from /body).
+  for (const char* ds : {"/surfaces/deck/pressure", "/surfaces/bulkhead/pressure", "/surfaces/bulkhead/wetted_area"}) {
     gw::h5::Handle h(H5Dopen2(f.file(), ds, H5P_DEFAULT), H5Dclose);
     gw::h5::Handle ty(H5Dget_type(h.get()), H5Tclose);
     EXPECT_EQ(H5Tget_size(ty.get()), 4u) << ds;
   }
-  EXPECT_FALSE(f.has("/surfaces/deck/pressure_wetted"));
-  const auto deckP = f.read_f32_or_f64("/surfaces/deck/pressure");
-  const double A = f.read_f64("/surfaces/deck/panel_area")[0];
-  ASSERT_EQ(deckP.size(), deckF.size());
-  size_t wet = 0;
-  for (size_t k = 0; k < deckF.size(); ++k) {
-    wet += deckF[k] > 0;
-    EXPECT_NEAR(deckP[k], deckF[k] / A, 0x1p-23 * deckF[k] / A) << k;
+  EXPECT_EQ(f.version(), 3);
+  for (const std::string g : {"deck", "bulkhead", "bulwark_port", "bulwark_stbd"}) {
+    EXPECT_TRUE(f.has("/surfaces/" + g + "/pressure")) << g;
+    EXPECT_FALSE(f.has("/surfaces/" + g + "/force")) << g;
+    EXPECT_FALSE(f.has("/surfaces/" + g + "/pressure_wetted")) << g;
+    EXPECT_EQ(f.has("/surfaces/" + g + "/wetted_area"), g != "deck") << g;
   }
+  EXPECT_FALSE(f.has("/deck_edge/acceleration"));
+  EXPECT_FALSE(f.has("/deck_edge/effective_gravity"));
+  size_t wet = 0;
+  for (double v : deckF) wet += v > 0;
   EXPECT_GT(wet, 1000u);
-  // Deck-edge point accelerations copied for loads: heave + pitch, a_z = z'' - x theta'' (small angles).
-  auto acc = f.read_f64("/deck_edge/acceleration", &d, 3);
-  auto pts = f.read_f64("/deck_edge/points");
+  // A loaded wall panel is wetted, over at most its area: the mean wetted pressure,
+  // pressure x area / wetted area, is defined and not below the pressure.
+  {
+    const auto p = f.read_f32_or_f64("/surfaces/bulkhead/pressure"), w = f.read_f32_or_f64("/surfaces/bulkhead/wetted_area");
+    const auto A = f.read_f64("/surfaces/bulkhead/panel_area");
+    size_t loaded = 0;
+    for (size_t k = 0; k < p.size(); ++k) {
+      if (p[k] <= 0) continue;
+      ++loaded;
+      EXPECT_GT(w[k], 0.0) << k;
+      EXPECT_LE(w[k], A[k % A.size()] * (1 + 0x1p-23)) << k;
+    }
+    EXPECT_GT(loaded, 0u);
+  }
+  // The body kinematics loads computes the panel accelerations from are motion.h5's, bit for bit.
   gw::h5::Reader m(motion, "greenwater.motion");
-  auto ma = m.read_f64("/body/acceleration"), al = m.read_f64("/body/alpha"), eu = m.read_f64("/body/euler");
-  const size_t np = d[1], k = 37, p = 3;
-  const double th = eu[3 * k + 1];
-  const Eigen::Vector3d aO = gw::euler_to_matrix(Eigen::Vector3d(0, th, 0)).transpose() *
-                             Eigen::Vector3d(0, 0, ma[3 * k + 2]);
-  const Eigen::Vector3d rp(pts[3 * p], pts[3 * p + 1], pts[3 * p + 2]);
-  const Eigen::Vector3d om(0, m.read_f64("/body/omega")[3 * k + 1], 0), alv(0, al[3 * k + 1], 0);
-  const Eigen::Vector3d aP = aO + alv.cross(rp) + om.cross(om.cross(rp));
-  for (int c = 0; c < 3; ++c) EXPECT_NEAR(acc[(k * np + p) * 3 + c], aP[c], 1e-12);
+  for (const char* ds : {"/body/euler", "/body/acceleration", "/body/omega", "/body/alpha"})
+    EXPECT_EQ(f.read_f64(ds), m.read_f64(ds)) << ds;
+  EXPECT_EQ(f.read_f64("/deck_edge/relative_elevation"), m.read_f64("/deck_edge/relative_elevation"));
 }
 
 TEST(StageMotion, BadInputs) {

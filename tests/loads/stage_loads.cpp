@@ -64,15 +64,19 @@ constexpr size_t I_PEAK = 1234;
 std::vector<std::string> written(const std::map<std::string, std::map<std::string, hsize_t>>& gs) {
   std::vector<std::string> v = {"/time"};
   for (const auto& [g, m] : gs)
-    for (const char* d : {"panel_area", "panel_center", "panel_normal", "pressure", "force"})
+    for (const char* d : {"panel_area", "panel_center", "panel_normal", "pressure"})
       v.push_back("/surfaces/" + g + "/" + d);
   return v;
 }
 
-// Schema version 2 stores the panel series as f32; version = 1 rewrites them as f64 (the
-// exact doubles, as version 1 files held them) and stamps the file version 1.
+// Schema version 3 stores the panel pressure (f32) and no force (= pressure x area). Older
+// versions as deckflow wrote them: version 2 adds the force in f32 (rounded once from the same
+// double as the pressure), version 1 both in f64 (the exact doubles); the file is stamped with
+// that version. force_offset is added to the stored force of versions 1-2 (a reader that used
+// it would see it).
 void write_deckflow(const fs::path& p, bool with_deck = true,
-                    const std::function<void(h5::Writer&)>& extra = nullptr, int version = 2) {
+                    const std::function<void(h5::Writer&)>& extra = nullptr, int version = 3,
+                    double force_offset = 0) {
   std::map<std::string, std::vector<double>> exact;
   h5::Writer w(p, "greenwater.deckflow", Provenance::make("test", "test"));
   std::vector<double> t(NT);
@@ -103,10 +107,10 @@ void write_deckflow(const fs::path& p, bool with_deck = true,
     w.write(b + "/panel_area", area);
     w.write(b + "/panel_center", center.data(), {np, 3});
     w.write(b + "/panel_normal", normal.data(), {np, 3});
-    const std::vector<float> pr32(pr.begin(), pr.end()), fo32(fo.begin(), fo.end());
+    const std::vector<float> pr32(pr.begin(), pr.end());
     w.write(b + "/pressure", pr32.data(), {NT, np}, true);
-    w.write(b + "/force", fo32.data(), {NT, np}, true);
     exact[b + "/pressure"] = pr;
+    for (double& f : fo) f += force_offset;
     exact[b + "/force"] = fo;
   };
   group("bulwark_stbd", {0.5, 0.7}, {0, -1, 0, 0, -1, 0}, 1e5, true);
@@ -116,15 +120,18 @@ void write_deckflow(const fs::path& p, bool with_deck = true,
   if (extra) extra(w);
   gw::testing::fill_required(w, written(gs), {{"n_time", NT}}, gs);
   w.commit();
-  if (version == 2) return;
+  if (version == 3) return;
   hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   ASSERT_GE(f, 0);
   for (const auto& [ds, v] : exact) {
-    H5Ldelete(f, ds.c_str(), H5P_DEFAULT);
+    const bool is_force = ds.size() > 6 && ds.compare(ds.size() - 6, 6, "/force") == 0;
+    if (version == 2 && !is_force) continue;  // the f32 pressure as written
+    if (!is_force) H5Ldelete(f, ds.c_str(), H5P_DEFAULT);
     const hsize_t dims[2] = {NT, v.size() / NT};
     hid_t sp = H5Screate_simple(2, dims, nullptr);
-    hid_t d = H5Dcreate2(f, ds.c_str(), H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    hid_t d = H5Dcreate2(f, ds.c_str(), version == 1 ? H5T_IEEE_F64LE : H5T_IEEE_F32LE, sp, H5P_DEFAULT,
+                         H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());  // HDF5 rounds to f32
     H5Dclose(d);
     H5Sclose(sp);
   }
@@ -170,17 +177,19 @@ TEST(LoadsStage, IntegralsStatisticsAndSplit) {
   h5::Reader df(d / "deckflow.h5", "greenwater.deckflow");
   for (const std::string g : {"bulwark_stbd", "deck"}) {
     const std::string b = "/surfaces/" + g;
-    auto f = df.read_f32_or_f64(b + "/force"), pr = df.read_f32_or_f64(b + "/pressure"),
-         n = df.read_f64(b + "/panel_normal");
+    auto pr = df.read_f32_or_f64(b + "/pressure"), n = df.read_f64(b + "/panel_normal"),
+         area = df.read_f64(b + "/panel_area");
+    EXPECT_FALSE(df.has(b + "/force"));  // version 3: the force is pressure x area
     const size_t np = df.dims(b + "/panel_area")[0];
     auto fn = in.read_f64(b + "/normal_force"), fv = in.read_f64(b + "/force_vector"),
          pm = in.read_f64(b + "/max_pressure");
     for (size_t k = 0; k < NT; k += 7) {
       double s = 0, sz = 0, sy = 0, mx = 0;
       for (size_t i = 0; i < np; ++i) {
-        s += f[k * np + i];
-        sy -= f[k * np + i] * n[3 * i + 1];
-        sz -= f[k * np + i] * n[3 * i + 2];
+        const double f = pr[k * np + i] * area[i];
+        s += f;
+        sy -= f * n[3 * i + 1];
+        sz -= f * n[3 * i + 2];
         mx = std::max(mx, pr[k * np + i]);
       }
       EXPECT_NEAR(fn[k], s, 1e-9 * std::abs(s) + 1e-12);
@@ -240,7 +249,6 @@ TEST(LoadsStage, BadInput) {
     w.write("/surfaces/deck/panel_center", c.data(), {2, 3});
     w.write("/surfaces/deck/panel_normal", c.data(), {2, 3});
     w.write("/surfaces/deck/pressure", p.data(), {2, 3});
-    w.write("/surfaces/deck/force", p.data(), {2, 3});
     gw::testing::fill_required(w, written({{"deck", {}}}), {{"n_time", 2}}, {{"deck", {{"n_panel", 2}}}});
     w.commit();
   }
@@ -253,12 +261,11 @@ TEST(LoadsStage, BadInput) {
     w.write("/surfaces/deck/panel_center", c.data(), {1, 3});
     w.write("/surfaces/deck/panel_normal", c.data(), {1, 3});
     w.write("/surfaces/deck/pressure", p.data(), {2, 1});
-    w.write("/surfaces/deck/force", p.data(), {2, 1});
     gw::testing::fill_required(w, written({{"deck", {}}}), {{"n_time", 2}}, {{"deck", {{"n_panel", 1}}}});
     w.commit();
   }
   write_deckflow(d / "good.h5", false);
-  write_deckflow(d / "future.h5", false, nullptr, 3);  // a version this build does not know
+  write_deckflow(d / "future.h5", false, nullptr, 4);  // a version this build does not know
   {
     auto n = fs::file_size(d / "good.h5");
     std::ifstream in(d / "good.h5", std::ios::binary);
@@ -277,7 +284,7 @@ TEST(LoadsStage, BadInput) {
       {"--deckflow " + (d / "nan.h5").string(), 4, "non-finite"},
       {"--deckflow " + (d / "truncated.h5").string(), 4, "truncated.h5"},
       {"--deckflow " + (d / "missing.h5").string(), 4, "no such file"},
-      {"--deckflow " + (d / "future.h5").string(), 4, "version 3, this build reads version 1..2"},
+      {"--deckflow " + (d / "future.h5").string(), 4, "version 4, this build reads version 1..3"},
       {"--deckflow " + (d / "good.h5").string() + " --motion " + (d / "corrupt.h5").string(), 4, "corrupt.h5"},
       {"--deckflow " + (d / "good.h5").string() + " --atm imperial", 3, "--atm"},
   };
@@ -291,45 +298,57 @@ TEST(LoadsStage, BadInput) {
   }
 }
 
-TEST(LoadsStage, ReadsSchemaVersion1) {
-  // deckflow.h5 version 1 (panel series f64) and version 2 (f32) of the same loads: loads reads
-  // both; the results differ only by the f32 rounding of the inputs (2^-24 relative each).
-  auto d = tmpdir("v1");
-  write_deckflow(d / "v1.h5", true, nullptr, 1);
-  write_deckflow(d / "v2.h5", true, nullptr, 2);
+TEST(LoadsStage, ReadsSchemaVersions1To3) {
+  // deckflow.h5 of the same run in versions 1 (panel series f64, with force), 2 (f32, with
+  // force) and 3 (f32 pressure, no force). loads takes the force as pressure x area in all of
+  // them: versions 2 and 3 give identical loads.h5 datasets, version 1 differs only by the f32
+  // rounding of the pressure (2^-24 relative each). The stored force of versions 1-2 is offset
+  // by 1 kN per panel here, so a reader that summed it instead would fail.
+  auto d = tmpdir("versions");
+  write_deckflow(d / "v1.h5", true, nullptr, 1, 1e3);
+  write_deckflow(d / "v2.h5", true, nullptr, 2, 1e3);
+  write_deckflow(d / "v3.h5", true, nullptr, 3);
   {
     h5::Reader v1(d / "v1.h5", "greenwater.deckflow", 1);
     EXPECT_EQ(v1.version(), 1);
     gw::h5::Handle h(H5Dopen2(v1.file(), "/surfaces/deck/force", H5P_DEFAULT), H5Dclose);
     gw::h5::Handle ty(H5Dget_type(h.get()), H5Tclose);
     EXPECT_EQ(H5Tget_size(ty.get()), 8u);  // the fixture really wrote an f64 series
+    h5::Reader v2(d / "v2.h5", "greenwater.deckflow", 1);
+    EXPECT_EQ(v2.version(), 2);
+    EXPECT_TRUE(v2.has("/surfaces/bulwark_stbd/force"));
   }
-  for (const char* v : {"v1", "v2"}) {
+  for (const char* v : {"v1", "v2", "v3"}) {
     auto r = run(std::string("--deckflow ") + (d / (std::string(v) + ".h5")).string() + " -q --out " +
                      (d / (std::string("loads_") + v + ".h5")).string(),
                  d);
     ASSERT_EQ(r.code, 0) << v << ": " << r.err;
   }
-  h5::Reader a(d / "loads_v1.h5", "greenwater.loads"), b(d / "loads_v2.h5", "greenwater.loads");
+  h5::Reader a(d / "loads_v1.h5", "greenwater.loads"), b(d / "loads_v2.h5", "greenwater.loads"),
+      c(d / "loads_v3.h5", "greenwater.loads");
   for (const std::string g : {"bulwark_stbd", "deck"}) {
     const std::string s = "/surfaces/" + g;
-    const auto fa = a.read_f64(s + "/normal_force"), fb = b.read_f64(s + "/normal_force");
-    const auto pa = a.read_f64(s + "/max_pressure"), pb = b.read_f64(s + "/max_pressure");
+    for (const char* ds : {"/normal_force", "/force_vector", "/max_pressure", "/stats/normal_force/peaks",
+                           "/stats/normal_force/mpm_3h_ci", "/stats/max_pressure/peaks", "/stats/max_pressure/mpm_3h_ci"})
+      EXPECT_EQ(b.read_f64(s + ds), c.read_f64(s + ds)) << s + ds;
+    EXPECT_EQ(b.read_i32(s + "/max_pressure_panel"), c.read_i32(s + "/max_pressure_panel")) << s;
+    const auto fa = a.read_f64(s + "/normal_force"), fc = c.read_f64(s + "/normal_force");
+    const auto pa = a.read_f64(s + "/max_pressure"), pc = c.read_f64(s + "/max_pressure");
     ASSERT_EQ(fa.size(), NT);
-    ASSERT_EQ(fb.size(), NT);
+    ASSERT_EQ(fc.size(), NT);
     double fmax = 0;
     for (size_t k = 0; k < NT; ++k) {
       fmax = std::max(fmax, fa[k]);
       // A sum of non-negative terms each rounded to f32: relative error <= 2^-24 (+ sum round-off).
-      EXPECT_NEAR(fb[k], fa[k], 1e-7 * fa[k] + 1e-12) << g << " " << k;
-      EXPECT_NEAR(pb[k], pa[k], 0x1p-24 * pa[k]) << g << " " << k;
+      EXPECT_NEAR(fc[k], fa[k], 1e-7 * fa[k] + 1e-12) << g << " " << k;
+      EXPECT_NEAR(pc[k], pa[k], 0x1p-24 * pa[k]) << g << " " << k;
     }
     EXPECT_GT(fmax, 0.0);
-    EXPECT_EQ(a.read_i32(s + "/stats/max_pressure/count"), b.read_i32(s + "/stats/max_pressure/count"));
+    EXPECT_EQ(a.read_i32(s + "/stats/max_pressure/count"), c.read_i32(s + "/stats/max_pressure/count"));
   }
   // The spike, an integer number of Pa below 2^24, is exact in f32.
   EXPECT_EQ(a.read_f64("/surfaces/bulwark_stbd/max_pressure")[I_PEAK], P_PEAK);
-  EXPECT_EQ(b.read_f64("/surfaces/bulwark_stbd/max_pressure")[I_PEAK], P_PEAK);
+  EXPECT_EQ(c.read_f64("/surfaces/bulwark_stbd/max_pressure")[I_PEAK], P_PEAK);
 }
 
 TEST(LoadsStage, SplitFromDeckflowCopies) {

@@ -6,7 +6,7 @@ namespace gw::schema {
 FileSchema deckflow_schema() {
   FileSchema s;
   s.name = "greenwater.deckflow";
-  s.version = 2;
+  s.version = 3;
   s.producer = "deckflow";
   s.make_target = "make -f Makefile.pipeline deckflow";
   s.description = "Shallow-water flow on deck and the loads it puts on the deck surface groups.";
@@ -17,18 +17,14 @@ FileSchema deckflow_schema() {
       {"/surfaces/{group}/panel_normal", "f64", "[n_panel, 3]", "1", "body",
        "unit normal pointing from the structure into the water (wetted side); the load on the panel is -p A n"},
       {"/surfaces/{group}/pressure", "f32", "[n_time, n_panel]", "Pa", "none",
-       "panel pressure = panel normal force / full panel area, gauge; the maximum over the sub-steps of the "
-       "motion step ending at /time; single precision (see notes)"},
-      {"/surfaces/{group}/force", "f32", "[n_time, n_panel]", "N", "none",
-       "panel normal force (>= 0 pushes on the structure), maximum over the sub-steps; single precision"},
+       "panel pressure = panel normal force / full panel area, gauge (>= 0 pushes on the structure); the maximum "
+       "over the sub-steps of the motion step ending at /time; single precision (see notes). The panel normal "
+       "force is pressure x panel_area: readers compute it (not stored since version 3)"},
       {"/surfaces/{group}/wetted_area", "f32", "[n_time, n_panel]", "m^2", "none",
-       "wetted part of the panel at the sub-step of the maximum force (deck: the full area where h > 0; walls: "
-       "face length x min(wall-face depth h*, wall height)); single precision"},
-      {"/surfaces/{group}/pressure_wetted", "f32", "[n_time, n_panel]", "Pa", "none",
-       "panel normal force / wetted area at the same sub-step (0 where dry): the mean pressure on the wetted "
-       "part; single precision. Wall groups only: on the deck a wet cell is wetted over its full area, so there "
-       "it equals /surfaces/deck/pressure exactly (force / panel_area where force > 0, else 0) and is not "
-       "written (version 1 wrote it)",
+       "wall groups only: wetted part of the panel at the sub-step of the maximum force, face length x "
+       "min(wall-face depth h*, wall height); single precision. The mean pressure on the wetted part is "
+       "pressure x panel_area / wetted_area (0 where wetted_area = 0). On the deck a wet cell is wetted over its "
+       "full area: its wetted area is panel_area where pressure > 0, else 0 (not stored since version 3)",
        true},
       {"/surfaces/{group}/panel_name", "str", "[n_panel]", "-", "none",
        "name of each panel (validation scenarios: tank side or block face)", true},
@@ -80,10 +76,6 @@ FileSchema deckflow_schema() {
       {"/deck_edge/relative_elevation", "f64", "[n_time, n_point]", "m", "seakeeping",
        "relative elevation above the deck edge (copied from motion.h5)", true},
       {"/deck_edge/submerged", "u8", "[n_time, n_point]", "1", "none", "1 where relative_elevation > 0", true},
-      {"/deck_edge/acceleration", "f64", "[n_time, n_point, 3]", "m/s^2", "body",
-       "acceleration of each deck-edge point relative to the seakeeping frame, body axes (gravity excluded)", true},
-      {"/deck_edge/effective_gravity", "f64", "[n_time, n_point, 3]", "m/s^2", "body",
-       "effective gravity at each deck-edge point: R^T g - acceleration (body axes)", true},
       {"/body/euler", "f64", "[n_time, 3]", "rad", "seakeeping", "roll, pitch, yaw (copied from motion.h5)", true},
       {"/body/acceleration", "f64", "[n_time, 3]", "m/s^2", "seakeeping", "origin acceleration (copied)", true},
       {"/body/omega", "f64", "[n_time, 3]", "rad/s", "body", "angular velocity (copied)", true},
@@ -111,13 +103,21 @@ FileSchema deckflow_schema() {
              "An XDMF 3 sidecar (same name, .xdmf) lets ParaView open /fields as an animation: the cells on the deck "
              "surface /grid/node_xyz (x forward, y to port, z up, body axes), cell fields h, velocity (vector), hu, "
              "hv, z_bed, mask; open it with ParaView's default Xdmf3 reader (docs/deckflow.md).",
-             "The per-time panel series (/surfaces/{group}/force, pressure, wetted_area, pressure_wetted) are single "
-             "precision: each value is the solver's double result rounded once to f32 (relative error <= 2^-24 = "
-             "6e-8, far below the model's accuracy); they are chunked along time, shuffled and deflated. Geometry, "
-             "/time, /budget and /validity stay f64 (the mass budget closes to 1e-12).",
+             "The per-time panel series (/surfaces/{group}/pressure, wetted_area) are single precision: each value "
+             "is the solver's double result rounded once to f32 (relative error <= 2^-24 = 6e-8, far below the "
+             "model's accuracy); they are chunked along time, shuffled and deflated. Geometry, /time, /budget and "
+             "/validity stay f64 (the mass budget closes to 1e-12).",
+             "Nothing that is a product of stored data is stored (version 3): panel normal force = pressure x "
+             "panel_area (loads computes it so), deck wetted area = panel_area where pressure > 0, wall mean wetted "
+             "pressure = pressure x panel_area / wetted_area, and the deck-edge point acceleration and effective "
+             "gravity follow from /body and /deck_edge/points (a = R^T a_O + alpha x r + omega x (omega x r), "
+             "g_eff = R^T (0, 0, -g) - a; docs/loads.md).",
              "Version history: 2 - panel series f32 (were f64), no deck pressure_wetted (= deck pressure), and "
-             "ship runs store /fields about every 0.5 s (were every motion time); readers such as loads accept "
-             "versions 1 and 2 (gw::h5::Reader::read_f32_or_f64)."};
+             "ship runs store /fields about every 0.5 s (were every motion time). 3 - no /surfaces/{group}/force "
+             "(= pressure x panel_area), pressure_wetted or deck wetted_area, no /deck_edge/acceleration or "
+             "effective_gravity (a ship run's file 40-45 % smaller, docs/study.md). loads reads versions 1 to 3 and "
+             "takes the force as pressure x panel_area in all of them, so the same run gives the same loads.h5 "
+             "from a version-2 or a version-3 file (gw::h5::Reader::read_f32_or_f64 serves the f64 of version 1)."};
   return s;
 }
 

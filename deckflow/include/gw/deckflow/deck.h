@@ -41,9 +41,6 @@ class MotionEnvironment : public Environment {
   Field field(double t) const override;
   int n_edge_points() const override { return int(m_.n_point()); }
   void edge(double t, double* elev, double* vx, double* vy) const override;
-  // Body-axes kinematics at sample k: origin acceleration, and of a body point.
-  Eigen::Vector3d point_acceleration(size_t k, const Eigen::Vector3d& r) const;
-  Eigen::Vector3d gravity_body(size_t k) const { return gb_[k]; }
 
  private:
   const MotionInput& m_;

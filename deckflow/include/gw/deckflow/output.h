@@ -43,8 +43,8 @@ class Recorder {
   // Call once per output time, after advance_to() (or at the start after reset_interval(true)).
   void record();
   // Writes /time, /grid, /fields, /surfaces, /budget, /validity and the root attributes. The
-  // panel series go out as f32 (schema greenwater.deckflow v2), each value rounded once from
-  // the double maxima kept here; one f32 buffer is reused for all of them.
+  // panel series go out as f32 (schema greenwater.deckflow v3: pressure, and the walls' wetted
+  // area), each value rounded once from the solver's double maxima.
   void write(h5::Writer& w, const std::string& case_name, const std::vector<std::string>& wall_panel_names) const;
   const std::vector<double>& times() const { return t_; }
   const std::vector<double>& field_times() const { return ft_; }
@@ -53,10 +53,11 @@ class Recorder {
  private:
   const Solver& s_;
   int every_;
-  // per output time, row-major [n_time, n_panel] for the panel maxima (double: rounded once on write)
+  // per output time, row-major [n_time, n_panel] for the panel maxima: the deck pressure as
+  // stored (f32), the wall force and wetted area in double (rounded once on write)
   std::vector<double> t_, ft_;
-  std::vector<float> fh_, fhu_, fhv_;
-  std::vector<double> deck_f_, wall_f_, wall_w_;
+  std::vector<float> fh_, fhu_, fhv_, deck_p_;
+  std::vector<double> wall_f_, wall_w_;
   std::vector<double> vol_, in_, out_, clip_, film_, maxd_, mingn_;
   std::vector<uint8_t> dex_, gnn_;
   std::vector<int32_t> subs_;
