@@ -115,7 +115,7 @@ FileSchema deckflow_schema() {
              "Version history: 2 - panel series f32 (were f64), no deck pressure_wetted (= deck pressure), and "
              "ship runs store /fields about every 0.5 s (were every motion time). 3 - no /surfaces/{group}/force "
              "(= pressure x panel_area), pressure_wetted or deck wetted_area, no /deck_edge/acceleration or "
-             "effective_gravity (a ship run's file 40-45 % smaller, docs/study.md). loads reads versions 1 to 3 and "
+             "effective_gravity (a ship run's file 35-44 % smaller, docs/study.md). loads reads versions 1 to 3 and "
              "takes the force as pressure x panel_area in all of them, so the same run gives the same loads.h5 "
              "from a version-2 or a version-3 file (gw::h5::Reader::read_f32_or_f64 serves the f64 of version 1)."};
   return s;
