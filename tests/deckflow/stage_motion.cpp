@@ -74,12 +74,12 @@ TEST(StageMotion, HeaveAndPitchInHeadWave) {
   // apart: the solver is not mirror-symmetric to the last bit (a wet/dry decision at h_min can
   // go either way on mirrored cells), and the sloshing amplifies it (to 1e-3 of the peak here).
   {
-    gw::h5::Dims db;
-    auto P = f.read_f32_or_f64("/surfaces/bulwark_port/force", &db, 2), S = f.read_f32_or_f64("/surfaces/bulwark_stbd/force");
+    const size_t np = bwF.size() / t.size();
+    ASSERT_EQ(bwS.size(), bwF.size());
     double first = 0, worst = 0;
     for (size_t n = 0; n < t.size() && t[n] <= 8.0; ++n) {
       double p = 0, q = 0;
-      for (size_t k = 0; k < db[1]; ++k) p += P[n * db[1] + k], q += S[n * db[1] + k];
+      for (size_t k = 0; k < np; ++k) p += bwF[n * np + k], q += bwS[n * np + k];
       first = std::max(first, p), worst = std::max(worst, std::abs(p - q));
     }
     EXPECT_GT(first, 1e3);
