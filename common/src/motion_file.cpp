@@ -94,7 +94,7 @@ void write_motion(const std::filesystem::path& path, const MotionRecord& m, cons
 }
 
 MotionRecord read_motion(const std::filesystem::path& path) {
-  h5::Reader r(path, "greenwater.motion");
+  h5::Reader r(path, "greenwater.motion", 1);  // version 1 lacks the rudder and motion_model (linear)
   const std::string rebuild = "make -f Makefile.pipeline motion";
   MotionRecord m;
   h5::Dims d;

@@ -14,6 +14,7 @@
 
 #include "gw/errors.h"
 #include "gw/h5.h"
+#include "gw/motion_file.h"
 #include "gw/relmotion.h"
 
 namespace fs = std::filesystem;
@@ -71,6 +72,8 @@ void write_motion(const fs::path& path, const Spec& s) {
   w.attr("/", "ship", std::string("testship"));
   w.attr("/", "speed_ms", 7.0);
   w.attr("/", "heading_rad", 3.0);
+  w.attr("/", "g", 9.81);
+  w.attr("/", "rho", 1025.0);
   w.commit();
 }
 
@@ -138,6 +141,30 @@ TEST(Relmotion, KnownCountsEndToEnd) {
   // Below the threshold: still exit 0, the flag says no.
   ASSERT_EQ(run_cli({"--motion", m.string(), "--out", o.string(), "--threshold-per-30min", "16"}), 0);
   EXPECT_EQ(gw::h5::Reader(o, "greenwater.relmotion").read_u8("/summary/selected")[0], 0);
+}
+
+// Version 1 (before /controls/rudder_angle and the motion_model attribute): the schema says
+// readers accept it, so relmotion and read_motion (deckflow's reader) must.
+TEST(Relmotion, ReadsMotionVersion1) {
+  const fs::path m = scratch("v1.motion.h5"), o = scratch("v1.relmotion.h5");
+  write_motion(m, known());
+  {
+    hid_t f = H5Fopen(m.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    hid_t a = H5Aopen(f, "schema_version", H5P_DEFAULT);
+    ASSERT_GE(a, 0);
+    const int64_t v = 1;
+    ASSERT_GE(H5Awrite(a, H5T_NATIVE_INT64, &v), 0);
+    H5Aclose(a);
+    H5Fclose(f);
+  }
+  ASSERT_EQ(gw::h5::Reader(m, "greenwater.motion", 1).version(), 1);
+  fs::remove(o);
+  ASSERT_EQ(run_cli({"--motion", m.string(), "--out", o.string()}), 0);
+  EXPECT_EQ(gw::h5::Reader(o, "greenwater.relmotion").read_i32("/summary/incident_count")[0], 15);
+  const gw::MotionRecord rec = gw::read_motion(m);
+  EXPECT_EQ(rec.n_time(), 10589u);
+  EXPECT_TRUE(rec.rudder.empty());
 }
 
 TEST(Relmotion, NoEventsGivesEmptyTables) {
