@@ -196,78 +196,54 @@ void wave_points(const WaveSet& w, const double* psi, const double* x, const dou
   for (size_t i = 0; i < n; ++i) {
     const float xi = static_cast<float>(x[i]), yi = static_cast<float>(y[i]), zi = static_cast<float>(z[i]);
     float e, ex, ey, P, Px, Py, Pz;
-    if (model == PressureModel::extrapolation) {
-      // The elevation sums first; the pressure sums only where they are used: below the calm
-      // level (above it e^{k min(z,0)} = 1 and the pressure sums equal the elevation sums,
-      // bit for bit) and below the local surface (a dry point takes the hydrostatic continuation).
-      v8f ve{}, vex{}, vey{}, vet{};
-      for (size_t b = 0; b < nb; ++b) {
-        const size_t j = 8 * b;
-        const v8f kxv = load8(kx + j), kyv = load8(ky + j), av = load8(a + j);
-        v8f s, c;
-        sincos_v(kxv * xi + kyv * yi + load8(ps + j), s, c);
-        const v8f ac = av * c, as = av * s;
-        std::memcpy(cb + j, &ac, sizeof ac);
-        std::memcpy(sb + j, &as, sizeof as);
-        ve += ac;
-        vex -= kxv * as;
-        vey -= kyv * as;
-        if (eta_t) vet += load8(aw + j) * s;
-      }
-      e = hsum(ve), ex = hsum(vex), ey = hsum(vey);
-      if (eta_t) eta_t[i] = hsum(vet);
-      if (!(zi < 0.0f) || !(zi <= e)) {
-        P = e, Px = ex, Py = ey, Pz = 0;  // constant extension above the calm level
-      } else {
-        const v8f zc = splat(zi);
-        v8f vP{}, vPx{}, vPy{}, vPz{};
-        for (size_t b = 0; b < nb; ++b) {
-          const size_t j = 8 * b;
-          const v8f kv = load8(kk + j), E = exp_v(kv * zc), acE = load8(cb + j) * E, asE = load8(sb + j) * E;
-          vP += acE;
-          vPx -= load8(kx + j) * asE;
-          vPy -= load8(ky + j) * asE;
-          vPz += kv * acE;
-        }
-        P = hsum(vP), Px = hsum(vPx), Py = hsum(vPy), Pz = hsum(vPz);
-      }
-    } else {
-      v8f ve{}, vex{}, vey{}, vet{};
-      for (size_t b = 0; b < nb; ++b) {
-        const size_t j = 8 * b;
-        const v8f av = load8(a + j);
-        v8f s, c;
-        sincos_v(load8(kx + j) * xi + load8(ky + j) * yi + load8(ps + j), s, c);
-        const v8f ac = av * c, as = av * s;
-        std::memcpy(cb + j, &ac, sizeof ac);
-        std::memcpy(sb + j, &as, sizeof as);
-        ve += ac;
-        vex -= load8(kx + j) * as;
-        vey -= load8(ky + j) * as;
-        if (eta_t) vet += load8(aw + j) * s;
-      }
-      e = hsum(ve), ex = hsum(vex), ey = hsum(vey);
-      if (eta_t) eta_t[i] = hsum(vet);
-      const v8f zs = splat(zi - e < 0.0f ? zi - e : 0.0f);
+    // The elevation sums first; the pressure sums only where they are used: below the local
+    // surface (a dry point takes the hydrostatic continuation) and, for the extrapolation,
+    // below the calm level (above it e^{k min(z,0)} = 1 and the pressure sums equal the
+    // elevation sums, bit for bit).
+    v8f ve{}, vex{}, vey{}, vet{};
+    for (size_t b = 0; b < nb; ++b) {
+      const size_t j = 8 * b;
+      const v8f kxv = load8(kx + j), kyv = load8(ky + j), av = load8(a + j);
+      v8f s, c;
+      sincos_v(kxv * xi + kyv * yi + load8(ps + j), s, c);
+      const v8f ac = av * c, as = av * s;
+      std::memcpy(cb + j, &ac, sizeof ac);
+      std::memcpy(sb + j, &as, sizeof as);
+      ve += ac;
+      vex -= kxv * as;
+      vey -= kyv * as;
+      if (eta_t) vet += load8(aw + j) * s;
+    }
+    e = hsum(ve), ex = hsum(vex), ey = hsum(vey);
+    if (eta_t) eta_t[i] = hsum(vet);
+    // Sums of a (c, s) e^{k z'} (z' <= 0) and of k a c e^{k z'} over the stored a c, a s.
+    auto pressure_sums = [&](float zp, float& Q, float& Qx, float& Qy, float& Qk) {
+      const v8f zv = splat(zp);
       v8f vP{}, vPx{}, vPy{}, vPk{};
       for (size_t b = 0; b < nb; ++b) {
         const size_t j = 8 * b;
-        const v8f kv = load8(kk + j), E = exp_v(kv * zs), acE = load8(cb + j) * E, asE = load8(sb + j) * E;
+        const v8f kv = load8(kk + j), E = exp_v(kv * zv), acE = load8(cb + j) * E, asE = load8(sb + j) * E;
         vP += acE;
         vPx -= load8(kx + j) * asE;
         vPy -= load8(ky + j) * asE;
         vPk += kv * acE;
       }
-      P = hsum(vP), Px = hsum(vPx), Py = hsum(vPy);
-      const float Pk = hsum(vPk);
+      Q = hsum(vP), Qx = hsum(vPx), Qy = hsum(vPy), Qk = hsum(vPk);
+    };
+    if (!(zi <= e)) {
+      P = e, Px = ex, Py = ey, Pz = 0;  // dry: not used
+    } else if (model == PressureModel::extrapolation) {
+      if (!(zi < 0.0f))
+        P = e, Px = ex, Py = ey, Pz = 0;  // constant extension above the calm level
+      else
+        pressure_sums(zi, P, Px, Py, Pz);
+    } else {
+      float Pk;
+      pressure_sums(zi - e, P, Px, Py, Pk);
       // d/dx of sum a c e^{k (z - eta)} includes the stretching: - (sum a c k E) d eta/dx.
-      if (zi - e < 0.0f) {
-        Px -= Pk * ex;
-        Py -= Pk * ey;
-        Pz = Pk;
-      } else {
-        Pz = 0;
-      }
+      Px -= Pk * ex;
+      Py -= Pk * ey;
+      Pz = Pk;
     }
     eta[i] = e;
     // Below the local surface the model's pressure; above it the hydrostatic continuation.

@@ -9,6 +9,7 @@
 #include "gw/motion/bodies.h"
 #include "gw/motion/hull_pressure.h"
 #include "gw/seastate.h"
+#include "wave_fixture.h"
 
 using namespace gw::motion;
 
@@ -16,18 +17,8 @@ TEST(HullSkip, LeavingOutCertainlyDryVerticesChangesNothing) {
   // A 60 m box with 8 m of freeboard heaving and pitching in SS7-like waves.
   const gw::Mesh box = bodies::closed_box(60, 10, 4, 8, 1.0);
   HullPressure with(box, 1025, 9.81), every(box, 1025, 9.81);
-  gw::sea::SeaParams p;
-  p.spectrum.hs_m = 7.5;
-  p.spectrum.tp_s = 13;
-  p.heading_rad = M_PI;
-  p.speed_ms = 7;
-  p.n_components = 120;
-  p.seed = 11;
-  gw::sea::Sea sea(p);
-  WaveSet w;
-  for (const auto& c : sea.components())
-    w.add(c.k * std::cos(c.direction), c.k * std::sin(c.direction), c.k, c.amplitude, c.omega, c.omega_e, c.phase);
-  w.finish();
+  gw::sea::Sea sea(wavetest::sea_params(7.5, 13, M_PI, 7, 120, 11));
+  const WaveSet w = wavetest::wave_set(sea);
   std::vector<double> psi(w.padded);
   const double dt = 0.085;
   for (auto model : {PressureModel::extrapolation, PressureModel::wheeler}) {

@@ -5,6 +5,7 @@
 
 #include "gw/motion/wave_kernel.h"
 #include "gw/seastate.h"
+#include "wave_fixture.h"
 
 using namespace gw::motion;
 
@@ -31,18 +32,8 @@ TEST(WaveKernel, ExpMatchesLibm) {
 }
 
 TEST(WaveKernel, PointsMatchSeaEvaluate) {
-  gw::sea::SeaParams p;
-  p.spectrum.hs_m = 5.5;
-  p.spectrum.tp_s = 12;
-  p.heading_rad = 2.6;
-  p.speed_ms = 7.7;
-  p.n_components = 37;  // not a multiple of 8: padding is exercised
-  p.seed = 7;
-  gw::sea::Sea sea(p);
-  WaveSet w;
-  for (const auto& c : sea.components())
-    w.add(c.k * std::cos(c.direction), c.k * std::sin(c.direction), c.k, c.amplitude, c.omega, c.omega_e, c.phase);
-  w.finish();
+  gw::sea::Sea sea(wavetest::sea_params(5.5, 12, 2.6, 7.7, 37, 7));  // 37: not a multiple of 8, padding exercised
+  const WaveSet w = wavetest::wave_set(sea);
   ASSERT_EQ(w.padded % 8, 0u);
   const double t = 1234.5, rho = 1025, g = 9.81;
   std::vector<double> psi(w.padded), grad(5 * 4);
@@ -83,18 +74,8 @@ TEST(WaveKernel, PointsMatchSeaEvaluate) {
 // d eta/dt at fixed points (the hull sum's dry-vertex bound continues eta with it) against a
 // central difference in time of the double-precision reference.
 TEST(WaveKernel, ElevationRateMatchesTimeDifference) {
-  gw::sea::SeaParams p;
-  p.spectrum.hs_m = 7.5;
-  p.spectrum.tp_s = 15;
-  p.heading_rad = 2.6;
-  p.speed_ms = 9.3;
-  p.n_components = 53;
-  p.seed = 3;
-  gw::sea::Sea sea(p);
-  WaveSet w;
-  for (const auto& c : sea.components())
-    w.add(c.k * std::cos(c.direction), c.k * std::sin(c.direction), c.k, c.amplitude, c.omega, c.omega_e, c.phase);
-  w.finish();
+  gw::sea::Sea sea(wavetest::sea_params(7.5, 15, 2.6, 9.3, 53, 3));
+  const WaveSet w = wavetest::wave_set(sea);
   const double t = 777.7, h = 1e-3;
   std::vector<double> psi(w.padded);
   wave_phases(w, t, psi.data());
