@@ -2,6 +2,13 @@
 # labelled by its tier: unit, stage (a tiny case in-process) or validation (one published
 # or analytic case, source named in the file). Run one tier: ctest -L validation.
 include(GoogleTest)
+# Per-test limit; the property overrides ctest --timeout. ASan and UBSan slow the stage chain
+# several times (docs/hardening.md), so the sanitizer build allows 30 min.
+if(GW_SANITIZE)
+  set(GW_TEST_TIMEOUT 1800)
+else()
+  set(GW_TEST_TIMEOUT 600)
+endif()
 file(GLOB GW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 foreach(src ${GW_TEST_SOURCES})
   get_filename_component(area ${src} DIRECTORY)
@@ -22,6 +29,6 @@ foreach(src ${GW_TEST_SOURCES})
   target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main gw_common gw_motion gw_relmotion gw_deckflow
                         gw_loads gw_structcheck)
   target_compile_definitions(${target} PRIVATE GW_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GW_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${area}." PROPERTIES LABELS ${tier} TIMEOUT 600
+  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${area}." PROPERTIES LABELS ${tier} TIMEOUT ${GW_TEST_TIMEOUT}
                        WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endforeach()

@@ -1,6 +1,7 @@
 // Determinism of the study: the smoke study from empty at -j1 and -j2, each twice (once with
 // one OpenMP thread per stage), gives identical HDF5 datasets and attributes (provenance
 // times, host and input digests aside) and identical tables: scripts/archive.py digest.
+// In the sanitizer build two of the four runs (see below).
 #include <vector>
 
 #include "helpers.h"
@@ -9,7 +10,14 @@ using namespace gw_study_test;
 
 TEST(Determinism, SmokeStudyIdenticalAtJ1AndJ2Twice) {
   const std::string dir = test_dir("determinism"), runs = dir + "/runs";
+#if defined(__SANITIZE_ADDRESS__)
+  // Under AddressSanitizer (make test-sanitize, docs/hardening.md) one smoke study takes several
+  // minutes on 2 cores, four overran the time limit; two runs that differ in both make's and
+  // OpenMP's parallelism keep the comparison. Memory errors of the chain are the Pipeline test's.
+  const std::vector<std::string> how = {"-j2", "-j1 OMP_NUM_THREADS=1"};
+#else
   const std::vector<std::string> how = {"-j1", "-j2", "-j1 OMP_NUM_THREADS=1", "-j2"};
+#endif
   std::vector<std::string> digests;
   for (const auto& h : how) {
     fs::remove_all(runs);
