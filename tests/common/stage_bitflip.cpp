@@ -276,6 +276,11 @@ Tally flip_bits(const FileType& f) {
     } catch (const std::exception& e) {
       ADD_FAILURE() << f.name << ": bit " << bit << " (byte " << bit / 8 << "): not a BadFile: " << e.what();
     }
+    // A rejected read must close what it opened: an HDF5 identifier left open keeps the file
+    // and its metadata in memory (the sanitizer build's leak check would show it only at exit).
+    // Datatypes aside: the library's predefined ones are open identifiers too.
+    EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_FILE | H5F_OBJ_DATASET | H5F_OBJ_GROUP | H5F_OBJ_ATTR), 0)
+        << f.name << ": HDF5 objects left open after reading the copy with bit " << bit << " flipped";
   }
   fs::remove(copy);
   return t;
