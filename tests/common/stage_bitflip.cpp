@@ -26,6 +26,7 @@
 #include "gw/motion/bodies.h"
 #include "gw/motion_file.h"
 #include "gw/schema.h"
+#include "../deckflow/motion_fixture.h"
 #include "gw/ship.h"
 #include "gw/units.h"
 
@@ -63,20 +64,7 @@ void run(const std::string& args) {
 
 // ---- the producers -----------------------------------------------------------------------
 
-// Forward deck of a 140 m frigate-like ship, as in tests/deckflow/stage_motion.cpp.
-gw::DeckModel test_deck() {
-  gw::DeckModel d;
-  d.x = {20, 35, 50, 62, 70};
-  d.half_breadth = {9.0, 8.5, 7.0, 4.0, 0.3};
-  d.z_side = {5.0, 5.3, 6.0, 6.8, 7.5};
-  d.camber_m = 0.2;
-  d.x_aft_m = 20;
-  d.walls.push_back({"bulkhead", {20.0, -5.0}, {20.0, 5.0}, 3.0, {1.0, 0.0}});
-  const Eigen::Vector2d n = Eigen::Vector2d(-3, -12).normalized();
-  d.walls.push_back({"bulwark_port", {50.0, 7.0}, {62.0, 4.0}, 1.0, n});
-  d.walls.push_back({"bulwark_stbd", {50.0, -7.0}, {62.0, -4.0}, 1.0, Eigen::Vector2d(n.x(), -n.y())});
-  return d;
-}
+using dftest::test_deck;  // the deckflow stage tests' frigate-like forward deck
 
 // motion.h5 through gw::write_motion: heave and pitch in a regular head wave (a 4 m, 140 m
 // wave at 5 m/s) that puts water over the bow, with a rudder series (the optional dataset).
