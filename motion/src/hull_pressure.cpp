@@ -139,7 +139,8 @@ void HullPressure::select_vertices(const WaveSet& w, double t) {
     K2 += a * k * k, KW += a * k * we, W2 += a * we * we;
   }
   need_.assign(nv, 0);
-  std::vector<uint8_t> unsure(nv, 1);
+  unsure_.assign(nv, 1);
+  std::vector<uint8_t>& unsure = unsure_;
   if (history_) {
     for (size_t i = 0; i < nv; ++i) {
       const double dx = x_[i] - xl_[i], dy = y_[i] - yl_[i], dt = t - tl_[i];

@@ -63,7 +63,7 @@ class HullPressure {
   // Per vertex, its last evaluation with a finite t: time, position, elevation, slope, rate;
   // skip_: not summed in the last full evaluation (certainly dry).
   std::vector<double> tl_, xl_, yl_, el_, exl_, eyl_, etl_;
-  std::vector<uint8_t> skip_, need_;
+  std::vector<uint8_t> skip_, need_, unsure_;  // need_, unsure_: scratch of select_vertices
   bool history_ = false;
   std::vector<uint32_t> idx_;
   std::vector<double> gx_, gy_, gz_, geta_, gp_, ggrad_, getat_;  // gathered points
