@@ -128,6 +128,12 @@ HullPressure::HullPressure(const gw::Mesh& mesh, double rho, double g) : rho_(rh
                   "encloses a negative volume: its normals point into the body (reverse the vertex order)");
   const size_t nv = vb_.size();
   x_.resize(nv), y_.resize(nv), z_.resize(nv), eta_.resize(nv), p_.resize(nv);
+  for (size_t i = 0; i < tri_.size(); ++i) {
+    const auto& t = tri_[i];
+    sb_.push_back(0.5 * w_[i] * (vb_[t[1]] - vb_[t[0]]).cross(vb_[t[2]] - vb_[t[0]]));
+    ab_.push_back(sb_.back().norm());
+    rsb_.push_back(vb_[t[0]] + vb_[t[1]] + vb_[t[2]]);
+  }
 }
 
 void HullPressure::select_vertices(const WaveSet& w, double t) {
@@ -217,23 +223,26 @@ HullForce HullPressure::integrate(const Eigen::Vector3d& origin, const Eigen::Ma
   } else {
     for (size_t i = 0; i < nv; ++i) eta_[i] = 0.0, p_[i] = -rg * z_[i];
   }
-  HullForce out;
+  // Summed in the body frame, where each triangle's area vector, area and corner sum are
+  // constants; rotated to seakeeping axes at the end ((R a) x (R b) = R (a x b)).
+  const Eigen::Vector3d cb = R.transpose() * (about - origin);
+  HullForce body;
   for (size_t ti = 0; ti < tri_.size(); ++ti) {
     const auto& t = tri_[ti];
-    const double wt = w_[ti];
-    Vtx v[3];
-    int wet = 0;
-    for (int k = 0; k < 3; ++k) {
-      const int i = t[k];
-      v[k] = Vtx{Eigen::Vector3d(x_[i], y_[i], z_[i]), p_[i], z_[i] - eta_[i]};
-      wet += v[k].f <= 0.0;
-    }
+    const double fa = z_[t[0]] - eta_[t[0]], fb = z_[t[1]] - eta_[t[1]], fc = z_[t[2]] - eta_[t[2]];
+    const int wet = (fa <= 0.0) + (fb <= 0.0) + (fc <= 0.0);
     if (wet == 0) continue;
     if (wet == 3) {
-      add_triangle(v[0], v[1], v[2], about, wt, out);
+      const double pa = p_[t[0]], pb = p_[t[1]], pc = p_[t[2]], P = pa + pb + pc;
+      const Eigen::Vector3d& S = sb_[ti];
+      body.force -= (P / 3.0) * S;
+      const Eigen::Vector3d pr = (pa * vb_[t[0]] + pb * vb_[t[1]] + pc * vb_[t[2]] + P * rsb_[ti]) / 12.0 - cb * (P / 3.0);
+      body.moment -= pr.cross(S);
+      body.wetted_area += ab_[ti];
       continue;
     }
     // Sutherland-Hodgman against f <= 0: a triangle gives a triangle or a quad.
+    const Vtx v[3] = {{vb_[t[0]], p_[t[0]], fa}, {vb_[t[1]], p_[t[1]], fb}, {vb_[t[2]], p_[t[2]], fc}};
     Vtx poly[4];
     int np = 0;
     for (int k = 0; k < 3; ++k) {
@@ -243,8 +252,12 @@ HullForce HullPressure::integrate(const Eigen::Vector3d& origin, const Eigen::Ma
       if (aw) poly[np++] = a;
       if (aw != bw) poly[np++] = cut(a, b);
     }
-    for (int k = 1; k + 1 < np; ++k) add_triangle(poly[0], poly[k], poly[k + 1], about, wt, out);
+    for (int k = 1; k + 1 < np; ++k) add_triangle(poly[0], poly[k], poly[k + 1], cb, w_[ti], body);
   }
+  HullForce out;
+  out.force = R * body.force;
+  out.moment = R * body.moment;
+  out.wetted_area = body.wetted_area;
   return out;
 }
 

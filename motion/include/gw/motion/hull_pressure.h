@@ -54,6 +54,9 @@ class HullPressure {
   std::vector<Eigen::Vector3d> vb_;   // body-frame vertices
   std::vector<std::array<int, 3>> tri_;
   std::vector<double> w_;             // triangle weights (1, or 1/2 for each split of a quad)
+  // Per triangle, body frame: weighted area vector w S (outward), its norm, the corner sum.
+  std::vector<Eigen::Vector3d> sb_, rsb_;
+  std::vector<double> ab_;
   double rho_, g_;
   // scratch
   std::vector<double> x_, y_, z_, eta_, p_;
