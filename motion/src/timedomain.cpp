@@ -766,7 +766,7 @@ void Model::radiated_disturbance(MotionRecord& m) {
   // int_0^t R(t - tau) v(tau) dtau for every deck-edge point, DOF and channel, over the whole
   // velocity history (trapezoid, R every dt): one contiguous convolution per kernel.
   const size_t nt = m.n_time();
-  std::vector<double> v(nt), out(nt);
+  std::vector<double> v(nt), out(nt), rev;
   for (int k = 0; k < 6; ++k) {
     for (size_t i = 0; i < nt; ++i) v[i] = hv_[i][k];
     for (size_t p = 0; p < np_; ++p)
@@ -774,17 +774,21 @@ void Model::radiated_disturbance(MotionRecord& m) {
         const std::vector<double>& R = c < 0 ? rad_eta_[p * 6 + k].h : rad_vel_[(p * 6 + k) * 3 + c].h;
         const size_t nr = R.size();
         const double* Rp = R.data();
+        // The kernel reversed, so that the inner sum runs forward through both arrays (a plain
+        // dot product that vectorises without a reversal or a loop-carried spill).
+        rev.assign(R.rbegin(), R.rend());
         for (size_t n = 0; n < nt; ++n) {
           const size_t lmax = std::min(n, nr - 1);
           if (lmax == 0) {
             out[n] = 0;
             continue;
           }
-          double acc = 0;
-          const double* vn = v.data() + n;
-#pragma omp simd reduction(+ : acc)
-          for (size_t l = 1; l < lmax; ++l) acc += Rp[l] * vn[-static_cast<ptrdiff_t>(l)];
-          acc += 0.5 * (Rp[0] * vn[0] + Rp[lmax] * vn[-static_cast<ptrdiff_t>(lmax)]);
+          // sum_{l=1}^{lmax-1} R[l] v[n-l] = sum_{j=n-lmax+1}^{n-1} rev[nr-1-n+j] v[j]
+          const size_t j0 = n - lmax + 1, len = lmax - 1;
+          double acc = len > 0 ? Eigen::Map<const Eigen::VectorXd>(rev.data() + (nr - lmax), Eigen::Index(len))
+                                     .dot(Eigen::Map<const Eigen::VectorXd>(v.data() + j0, Eigen::Index(len)))
+                               : 0.0;
+          acc += 0.5 * (Rp[0] * v[n] + Rp[lmax] * v[n - lmax]);
           out[n] = dt_ * acc;
         }
         for (size_t n = 0; n < nt; ++n) {
