@@ -99,6 +99,8 @@ Study read_study(const cfg::CaseFile& f, const std::filesystem::path& base) {
       h->fail("omega_max_rad_s", "a frequency above omega_min_rad_s");
   }
 
+  if (auto d = root.table_opt("deckflow")) s.deckflow.cells = static_cast<int>(d->integer_or("cells", 0, 16, 10000000));
+
   const cfg::Table syn = root.table("synthesis");
   SynthesisSettings& y = s.synthesis;
   y.shape = syn.choice("spectrum", {"bretschneider", "jonswap"}, std::string("bretschneider")) == "jonswap"

@@ -134,6 +134,8 @@ void print_make(const gw::Study& st, const gw::SeaStateTable& seas, const std::v
   std::string headings;
   for (double h : st.headings_deg) headings += (headings.empty() ? "" : ",") + num(h);
   std::cout << "HEADINGS_CSV := " << headings << "\n";
+  const std::string dargs = st.deckflow.cells ? fmt::format("--cells {}", st.deckflow.cells) : std::string();
+  std::cout << "DECKFLOW_ARGS := " << dargs << "\n";
   if (keys.empty()) return;
 
   // Key files: one per stage input, the rules depend on them rather than on the study file.
@@ -151,6 +153,8 @@ void print_make(const gw::Study& st, const gw::SeaStateTable& seas, const std::v
                      fmt::format("# study inputs of this case's relmotion.h5\nthreshold_per_30min = {}\n"
                                  "freeboard_offsets_m = [{}]\n",
                                  num(c.threshold_per_30min), offsets));
+    write_if_changed(dir / c.name / "key.deckflow",
+                     fmt::format("# study inputs of this case's deckflow.h5\ndeckflow_args = \"{}\"\n", dargs));
   }
 }
 

@@ -187,7 +187,7 @@ TEST(BadInput, Study) {
 }
 
 // The pipeline's keys (docs/study.md): motion_model (study-wide, a ship may set its own),
-// deckflow_cases, and the [hydro] resolution; defaults as documented.
+// deckflow_cases, the [hydro] and [deckflow] resolutions; defaults as documented.
 TEST(Study, PipelineKeys) {
   const auto d = gw::parse_study(good_study(), "t.toml");
   EXPECT_EQ(d.motion_model, gw::MotionModel::nonlinear);  // issue 10: the time-domain solver by default
@@ -196,8 +196,11 @@ TEST(Study, PipelineKeys) {
   const auto s = gw::parse_study(
       good_study("seed = 7", "seed = 7\nmotion_model = \"linear\"\ndeckflow_cases = \"all\"\n") +
           "motion_model = \"nonlinear\"\n[[ship]]\nname = \"uscg378\"\nfile = \"ships/uscg378.toml\"\nsea_states = [6]\n"
-          "[hydro]\nstations = 32\ngirth = 8\nn_omega = 16\nomega_min_rad_s = 0.2\nomega_max_rad_s = 2.0\n",
+          "[hydro]\nstations = 32\ngirth = 8\nn_omega = 16\nomega_min_rad_s = 0.2\nomega_max_rad_s = 2.0\n"
+          "[deckflow]\ncells = 1500\n",
       "t.toml");
+  EXPECT_EQ(d.deckflow.cells, 0);  // deckflow's own default
+  EXPECT_EQ(s.deckflow.cells, 1500);
   EXPECT_EQ(s.motion_model, gw::MotionModel::linear);
   EXPECT_EQ(s.deckflow_cases, gw::DeckflowCases::all);
   ASSERT_EQ(s.ships.size(), 2u);
@@ -223,6 +226,8 @@ TEST(Study, PipelineKeys) {
     gw::parse_study(good_study() + "[hydro]\nn_omega = 4\nomega_min_rad_s = 2\nomega_max_rad_s = 1\n", "t.toml");
   }, "hydro.omega_max_rad_s", "above omega_min_rad_s");
   expect_bad([&] { gw::parse_study(good_study() + "[hydro]\nstations = 2\n", "t.toml"); }, "hydro.stations", "");
+  expect_bad([&] { gw::parse_study(good_study() + "[deckflow]\ncells = 8\n", "t.toml"); }, "deckflow.cells", "");
+  expect_bad([&] { gw::parse_study(good_study() + "[deckflow]\ncell = 3000\n", "t.toml"); }, "deckflow.cell", "");
 }
 
 // Ensembles: `seeds` runs every condition once per seed, named <condition>_s<seed>, each its

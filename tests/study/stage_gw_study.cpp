@@ -44,8 +44,9 @@ TEST(GwStudy, KeyFilesChangeOnlyWithWhatTheyHold) {
             std::string::npos)
       << mk;
   EXPECT_NE(mk.find("DECKFLOW_CASES := selected\n"), std::string::npos) << mk;
+  EXPECT_NE(mk.find("DECKFLOW_ARGS := \n"), std::string::npos) << mk;  // deckflow's default grid
   const auto s0 = snapshot(runs);
-  ASSERT_EQ(s0.size(), 7u);  // key.hydro + 3 per case
+  ASSERT_EQ(s0.size(), 9u);  // key.hydro + 4 per case
   fs::file_time_type t_old = s0.begin()->second.first;
   // Later writes must be visible as later times: wait past the file system's time resolution.
   while (fs::file_time_type::clock::now() - t_old < std::chrono::milliseconds(20)) {
@@ -74,6 +75,14 @@ TEST(GwStudy, KeyFilesChangeOnlyWithWhatTheyHold) {
   EXPECT_EQ(changed(s2, snapshot(runs)),
             "cg47_ss6_h165_u18/key.motion\ncg47_ss6_h165_u18/key.motion_linear\ncg47_ss7_h165_u18/key.motion\n"
             "cg47_ss7_h165_u18/key.motion_linear\n");
+  // The deck grid: the deckflow keys only (and the motions back to 240 s).
+  const auto s3 = snapshot(runs);
+  const std::string grid = variant(dir, "grid.toml", "[hydro]", "[deckflow]\ncells = 1500\n\n[hydro]");
+  ASSERT_EQ(keys(grid).code, 0);
+  EXPECT_NE(read(dir + "/cases.mk").find("DECKFLOW_ARGS := --cells 1500\n"), std::string::npos);
+  EXPECT_EQ(changed(s3, snapshot(runs)),
+            "cg47_ss6_h165_u18/key.deckflow\ncg47_ss6_h165_u18/key.motion\ncg47_ss6_h165_u18/key.motion_linear\n"
+            "cg47_ss7_h165_u18/key.deckflow\ncg47_ss7_h165_u18/key.motion\ncg47_ss7_h165_u18/key.motion_linear\n");
 }
 
 TEST(GwStudy, SelectionSaysWhy) {

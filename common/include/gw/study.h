@@ -60,6 +60,12 @@ struct HydroSettings {
   bool any() const { return n_omega || stations || girth || omega_min_rad_s > 0 || omega_max_rad_s > 0; }
 };
 
+// Resolution of every case's deckflow run ([deckflow]; 0 = deckflow's own default, about 3000
+// deck cells; docs/deckflow.md, "Grid convergence on the study's cases").
+struct DeckflowSettings {
+  int cells = 0;
+};
+
 struct StudyShip {
   std::string name;                 // case-name prefix, [a-z0-9]+
   std::filesystem::path ship_file;  // resolved against the study file's directory
@@ -94,6 +100,7 @@ struct Study {
   DeckflowCases deckflow_cases = DeckflowCases::selected;
   SynthesisSettings synthesis;
   HydroSettings hydro;
+  DeckflowSettings deckflow;
   std::string resolved;
 };
 
