@@ -691,10 +691,11 @@ void sweep_block(Impl& m, const Domain& d, double dt, int ja, int jb, RowBuf& B,
       if constexpr (!S2) {
         if (m.fold_deck && j >= m.r0 && j <= m.r1) {
           // Deck loads of the state at the start of this sub-step (the end of the previous
-          // one), as deck_forces_now(): rho max(g_n, 0) h A; a dry cell gives 0.
+          // one), as deck_forces_now(): rho max(g_n, 0) h A; a dry cell or a film gives 0.
           double* __restrict fm = m.fcell.data() + g;
           const double rA = m.rho_area;
-          for (int q = a0; q <= a1; ++q) fm[q] = std::max(fm[q], rA * std::max(GR[q], 0.0) * H[q]);  // wet cells lie here
+          for (int q = a0; q <= a1; ++q)  // wet cells lie here; a film (h <= h_min) carries no load
+            fm[q] = std::max(fm[q], H[q] > hmin ? rA * std::max(GR[q], 0.0) * H[q] : 0.0);
         }
       }
     }
@@ -1437,8 +1438,8 @@ void Solver::deck_forces_now(std::vector<double>& force) const {
     const int i = deck_cells_[n] % d_.nx, j = deck_cells_[n] / d_.nx;
     const size_t k = m.P(i, j);
     const double h = m.h[k];
-    if (h <= 0) continue;
-    const double uu = h > p_.h_min ? m.hu[k] / h : 0, vv = h > p_.h_min ? m.hv[k] / h : 0;
+    if (h <= p_.h_min) continue;  // a film (h <= h_min) carries no momentum and no load
+    const double uu = m.hu[k] / h, vv = m.hv[k] / h;
     const double gz = F.c0.z() + F.M(2, 0) * m.xcol[size_t(i + 2)] + F.M(2, 1) * m.ycol[size_t(j + 2)] + F.M(2, 2) * m.zb[k];
     const double gn = -gz + 2.0 * (F.omega.x() * vv - F.omega.y() * uu);
     force[n] = d_.rho * std::max(gn, 0.0) * h * A;  // g_n <= 0: the water is not pressed on the deck
@@ -1453,8 +1454,8 @@ inline bool wall_face_state(const Impl& m, const Domain& d, const Params& p, con
   const BoundaryFace& f = d.faces[n];
   const size_t c = m.bcell[n];
   h = m.h[c];
-  if (h <= 0) return false;
-  const double uu = h > p.h_min ? m.hu[c] / h : 0, vv = h > p.h_min ? m.hv[c] / h : 0;
+  if (h <= p.h_min) return false;  // a film carries no momentum and no load
+  const double uu = m.hu[c] / h, vv = m.hv[c] / h;
   const double gz = F.c0.z() + F.M(2, 0) * m.xcol[size_t(f.i + 2)] + F.M(2, 1) * m.ycol[size_t(f.j + 2)] + F.M(2, 2) * m.zb[c];
   gnr = -gz + 2.0 * (F.omega.x() * vv - F.omega.y() * uu);
   g = std::max(gnr, p.gn_floor);
@@ -1494,8 +1495,8 @@ inline void step_face_load(const Impl& m, const Domain& d, const Params& p, cons
   const int ci = a_low ? sf.i : i2, cj = a_low ? sf.j : j2;
   const double h = m.h[c], dz = std::abs(m.zb[a] - m.zb[b]);
   force = wetted = 0;
-  if (h <= 0) return;
-  const double uu = h > p.h_min ? m.hu[c] / h : 0, vv = h > p.h_min ? m.hv[c] / h : 0;
+  if (h <= p.h_min) return;  // a film carries no load
+  const double uu = m.hu[c] / h, vv = m.hv[c] / h;
   const double gz = F.c0.z() + F.M(2, 0) * m.xcol[size_t(ci + 2)] + F.M(2, 1) * m.ycol[size_t(cj + 2)] + F.M(2, 2) * m.zb[c];
   const double gnr = -gz + 2.0 * (F.omega.x() * vv - F.omega.y() * uu);
   if (!(gnr > 0)) return;
@@ -1548,7 +1549,7 @@ void Solver::loads_deck(int r0, int r1, int c0, int c1) {
     const double* __restrict zb = m.zb.data() + b;
     const double* __restrict x = m.xcol.data() + (c0 + 2);
     double* __restrict fm = m.fcell.data() + b;
-    // As deck_forces_now(); a dry cell gives 0 and the maximum is >= 0.
+    // As deck_forces_now(); a dry cell or a film (h <= h_min) gives 0 and the maximum is >= 0.
 #pragma omp simd
     for (int i = 0; i <= c1 - c0; ++i) {
       const double hh = h[i];
@@ -1556,7 +1557,7 @@ void Solver::loads_deck(int r0, int r1, int c0, int c1) {
       const double uu = wet ? hu[i] / hh : 0, vv = wet ? hv[i] / hh : 0;
       const double gz = c0z + M20 * x[i] + M21 * y + M22 * zb[i];
       const double gn = -gz + 2.0 * (wx * vv - wy * uu);
-      fm[i] = std::max(fm[i], rho * std::max(gn, 0.0) * hh * A);
+      fm[i] = std::max(fm[i], wet ? rho * std::max(gn, 0.0) * hh * A : 0.0);
     }
   }
 }

@@ -97,7 +97,8 @@ FileSchema deckflow_schema() {
   s.notes = {"Groups under /surfaces are named from gw::schema::surface_group_names(): deck, bulwark_port, "
              "bulwark_stbd, bulkhead, bulkhead_aft, house_side_port, house_side_stbd; a ship has a subset.",
              "Deck panels are the deck cells (row-major over /grid/mask == 1), area dx*dy, normal +z; deck pressure "
-             "rho g_n h. Wall panels are runs of grid faces along one wall with one axis-aligned normal.",
+             "rho g_n h. A cell no deeper than h_min (/validity, a film that carries no momentum) carries no load "
+             "either: deck pressure 0, and no wall load from it. Wall panels are runs of grid faces along one wall with one axis-aligned normal.",
              "Validation scenarios (deckflow scenario) write the same file with the tank floor as `deck` and the "
              "tank walls and blocks as `bulkhead` panels named in panel_name.",
              "An XDMF 3 sidecar (same name, .xdmf) lets ParaView open /fields as an animation: the cells on the deck "
