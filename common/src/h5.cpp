@@ -164,7 +164,7 @@ Handle dataset_creation(const Dims& dims, size_t elem, bool compress) {
   H5Pset_chunk(dcpl.get(), int(chunk.size()), chunk.data());
   if (compress) {
     H5Pset_shuffle(dcpl.get());
-    H5Pset_deflate(dcpl.get(), 4);
+    H5Pset_deflate(dcpl.get(), 1);
   }
   // Last on write, so first on read: a corrupt chunk is caught before it is inflated.
   H5Pset_fletcher32(dcpl.get());

@@ -82,7 +82,7 @@ std::string render_markdown() {
     << "Files are written in the HDF5 1.10 format (superblock version 3), in which the superblock, every\n"
     << "object header (holding the attributes, the group members and the scalar datasets, stored compact)\n"
     << "and every chunk index carry a checksum. Every dataset with at least one element and one dimension is\n"
-    << "chunked with the Fletcher32 checksum filter (after shuffle and deflate where compressed; `h5dump -p`\n"
+    << "chunked with the Fletcher32 checksum filter (after shuffle and deflate level 1 where compressed; `h5dump -p`\n"
     << "shows `CHECKSUM FLETCHER32`). Strings, in datasets and attributes, are fixed-length (NUL-padded,\n"
     << "UTF-8): variable-length data would live in HDF5's global heap, which has no checksum. HDF5 checks all\n"
     << "of it on every read; greenwater's readers (`gw::h5::Reader`) stop with exit code 4 naming the file,\n"

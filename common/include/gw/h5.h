@@ -55,7 +55,8 @@ class Writer {
 
   // Row-major data of the given dims, chunked with a Fletcher32 checksum per chunk (scalars
   // and empty datasets: compact, inside the checksummed object header). compress: shuffle +
-  // deflate level 4 as well.
+  // deflate level 1 as well: on the study's deck files level 4 packs only 3-7 % tighter and
+  // deflates about 40 % slower (h5repack of a CG47 SS7 deckflow.h5: 5.2 vs 7.2 s).
   void write(const std::string& path, const double* data, const Dims& dims, bool compress = false);
   void write(const std::string& path, const float* data, const Dims& dims, bool compress = false);
   void write(const std::string& path, const int32_t* data, const Dims& dims, bool compress = false);
