@@ -370,7 +370,10 @@ def read_relmotion(path):
             "duration_s": f.scalar("/summary/duration_s"),
             "max_exceedance": f.scalar("/summary/max_exceedance"),
             "freeboard": None,
+            "incident_times": None,
         }
+        if f.has("/incidents/start_time"):  # the ensemble's 30-min windows count them
+            r["incident_times"] = f.array("/incidents/start_time", rank=1)
         if f.has("/freeboard/offset"):  # optional: the freeboard sensitivity
             off = f.array("/freeboard/offset", rank=1)
             r["freeboard"] = {"offset": off, "rate": f.array("/freeboard/incident_rate_per_30min", shape=off.shape),
@@ -406,7 +409,12 @@ def read_loads(path):
             sj, aj = signed_at(fv, j)
             groups[g] = {"force_n": float(nf[i]), "force_sign": si, "force_axis": ai, "force_time": float(t[i]),
                          "pressure_pa": float(mp[j]), "pressure_sign": sj, "pressure_axis": aj,
-                         "pressure_time": float(t[j]), "split": None}
+                         "pressure_time": float(t[j]), "split": None, "mpm": {}}
+            for q, stat in (("force", "normal_force"), ("pressure", "max_pressure")):
+                m = f"{b}stats/{stat}/mpm_3h"
+                if f.has(m):  # written where loads fitted the peaks (enough of them)
+                    ci = f.array(m + "_ci", shape=(2,))
+                    groups[g]["mpm"][q] = (f.scalar(m), float(ci[0]), float(ci[1]))
             a = b + "at_max_pressure/"
             if f.has(a + "pressure"):  # optional: the §4.1 split at the record maximum
                 sp = {k: f.scalar(a + k) for k in SPLIT}
@@ -509,6 +517,21 @@ def poisson_interval(n, conf=0.95):
     lower = 0.0 if n == 0 else solve(lambda m: a - (1 - poisson_cdf(n - 1, m)), 0.0, hi_bound)
     upper = solve(lambda m: poisson_cdf(n, m) - a, 0.0, hi_bound)
     return lower, upper
+
+
+def window_counts(cases):
+    """Incidents (by start time) in each whole consecutive 30-min window of each case's record;
+    [] when a record lacks the incident times or is shorter than 30 min. A record of N whole
+    half hours is a time step short of N x 1800 s (10,588 steps of 0.17 s): 1.8 s of slack."""
+    out = []
+    for c in cases:
+        tt = c["rel"]["incident_times"]
+        if tt is None:
+            return []
+        n = int(c["rel"]["duration_s"] / 1800 + 1e-3)
+        for k in range(n):
+            out.append(int(np.sum((tt >= 1800.0 * k) & (tt < 1800.0 * (k + 1)))))
+    return out
 
 
 def mean_highest_third(values):
@@ -1042,7 +1065,7 @@ class Summary:
                             "report", "report_exceeds_yield", "report_row_as_printed", "surface"], t7csv),
             "section41.csv": (["ship", "case", "column", "surface", "where", "quantity", "ours", "report"], split_csv),
             "ensemble.csv": (["condition", "ship", "heading_deg", "speed_kn", "sea_state", "quantity", "seeds",
-                              "record_s", "value", "ci95_low", "ci95_high", "report"], ens_csv),
+                              "record_s", "value", "low", "high", "report"], ens_csv),
             "freeboard.csv": (["ship", "case", "heading_deg", "speed_kn", "sea_state", "offset_m", "bow_height_m",
                                "incidents", "rate_per_30min", "threshold_bow_height_m"], fb_csv),
         }
@@ -1074,8 +1097,8 @@ class Summary:
           "the mean of the highest third of the per-seed maxima (|force| MN, |pressure| atm; seeds without "
           "loads left out).\n\n")
         thr = self.study["threshold"]
-        body = []
-        fig, ax = plt.subplots(figsize=(7, 4))
+        body, allwin = [], []
+        fig, (ax, axw) = plt.subplots(1, 2, figsize=(10, 4), gridspec_kw={"width_ratios": [3, 2]})
         for k, (cond, cs) in enumerate(sorted(groups.items())):
             cs = [c for c in cs if c["rel"]]
             if not cs:
@@ -1102,6 +1125,38 @@ class Summary:
                     rows.append([cond, c0["ship"], name_number(h), name_number(u), ss,
                                  f"mean_highest_third_{q}_{col}_{unit}", len(vals), f"{t:.6g}",
                                  f"{mean_highest_third(vals):.6g}", "", "", ""])
+            # The 30-min windows of every seed's record (what one LAMP-length run could have shown).
+            win = window_counts(cs)
+            if win:
+                at = sum(1 for x in win if x >= thr)
+                wtxt = f"{min(win)} – {max(win)}, median {float(np.median(win)):g} ({at} of {len(win)} ≥ {thr:g})"
+                allwin.append((cond, win, f"C{k % 10}"))
+                for q, v in (("min", min(win)), ("median", float(np.median(win))), ("max", max(win)),
+                             ("fraction_at_threshold", at / len(win))):
+                    rows.append([cond, c0["ship"], name_number(h), name_number(u), ss, f"window_30min_incidents_{q}",
+                                 len(cs), f"{len(win) * 1800:.6g}", f"{v:.6g}", "", "", ""])
+            else:
+                wtxt = "n/a"
+            body[-1].insert(6, wtxt)
+            # Each seed's fitted 3-h most probable maximum (loads), beside the seeds' observed maxima.
+            for col in self.ref["columns"]:
+                for q, unit in (("force", "MN"), ("pressure", "atm")):
+                    scale = self.ref["force_unit_n"] if q == "force" else self.ref["atm_pa"]
+                    fits = []
+                    for c in cs:
+                        g = self.column_value(c, col, q)[1]
+                        m = c["loads"]["groups"][g]["mpm"].get(q) if c["loads"] and g in c["loads"]["groups"] else None
+                        if m is not None:
+                            fits.append(m[0] / scale)
+                    if fits:
+                        rows.append([cond, c0["ship"], name_number(h), name_number(u), ss,
+                                     f"median_fitted_mpm_3h_{q}_{col}_{unit}", len(fits), f"{t:.6g}",
+                                     f"{float(np.median(fits)):.6g}", f"{min(fits):.6g}", f"{max(fits):.6g}", ""])
+                    vals = [abs(v) for v in (self.column_value(c, col, q)[0] for c in cs) if v is not None]
+                    if vals:
+                        rows.append([cond, c0["ship"], name_number(h), name_number(u), ss,
+                                     f"median_seed_max_{q}_{col}_{unit}", len(vals), f"{t:.6g}",
+                                     f"{float(np.median(vals)):.6g}", f"{min(vals):.6g}", f"{max(vals):.6g}", ""])
             # Convergence: the pooled estimate over the first m seeds against the record length.
             xs, ys, ylo, yhi = [], [], [], []
             nn, tt = 0, 0.0
@@ -1123,14 +1178,30 @@ class Summary:
         ax.set_ylabel("incidents per 30 min (95 % interval)")
         ax.grid(True, lw=0.3)
         ax.legend(fontsize=6)
+        # The spread a single 30-min record has: its incidents in every 30-min window of the seeds.
+        for cond, win, col in allwin:
+            axw.hist(win, bins=np.arange(min(win) - 0.5, max(win) + 1.5), color=col, alpha=0.5, label=cond)
+        axw.axvline(thr, color="0.4", ls=":", lw=1, label="threshold")
+        axw.set_xlabel("incidents in one 30-min window")
+        axw.set_ylabel("windows")
+        axw.grid(True, lw=0.3)
+        if allwin:
+            axw.legend(fontsize=6)
         fig.tight_layout()
         fig.savefig(os.path.join(outdir, "ensemble_convergence.png"), dpi=90, metadata={"Software": None})
         plt.close(fig)
         w(md_table(["condition", "seeds", "record, h", "incidents", "rate per 30 min [95 %]", "per-seed range",
-                    "report"], body))
-        ext = [r for r in rows if r[5].startswith(("max_", "mean_highest"))]
+                    "incidents per 30-min window", "report"], body))
+        w("\nThe 30-min windows are the consecutive half hours of each seed's record: the counts one "
+          "30-minute run, as in the report (§5), could have given. Loads: per column the largest over the "
+          "seeds, the mean of the highest third and the median [range] of the seeds' maxima, and the median "
+          "[range] of the seeds' fitted 3-h most probable maxima (`loads`: generalised Pareto fit of the peaks "
+          "over threshold, docs/loads.md), where the peaks sufficed for a fit. With 3-h seeds the fitted MPM "
+          "and the observed 3-h maxima estimate the same thing.\n")
+        ext = [r for r in rows if r[5].startswith(("max_", "mean_highest", "median_"))]
         if ext:
-            w("\n" + md_table(["condition", "quantity", "seeds", "value"], [[r[0], r[5], r[6], r[8]] for r in ext]))
+            w("\n" + md_table(["condition", "quantity", "seeds", "value", "range"],
+                              [[r[0], r[5], r[6], r[8], f"{r[9]} – {r[10]}" if r[9] else ""] for r in ext]))
         w("\n![ensemble_convergence.png](ensemble_convergence.png)\n\n")
 
     def bow_height(self, ship):
@@ -1451,7 +1522,7 @@ def _root_attrs(f, schema, tool):
     f.attrs["tool_version"] = "selftest-1"
 
 
-def _write_relmotion(path, count, threshold, duration=1800.0, version=None, freeboard=None):
+def _write_relmotion(path, count, threshold, duration=1800.0, version=None, freeboard=None, times=None):
     import h5py
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with h5py.File(path, "w") as f:
@@ -1465,6 +1536,8 @@ def _write_relmotion(path, count, threshold, duration=1800.0, version=None, free
         f["summary/selected"] = np.uint8(rate >= threshold)
         f["summary/duration_s"] = duration
         f["summary/max_exceedance"] = 1.5
+        if times is not None:
+            f["incidents/start_time"] = np.asarray(times, float)
         if freeboard:  # {offset m: incidents}
             off = np.array(sorted(freeboard), float)
             f["freeboard/offset"] = off
@@ -1750,16 +1823,28 @@ def self_test():
                         "duration_s = 1800\ntime_step_s = 0.17\nsubmergence_threshold_per_30min = 10\n"
                         'seeds = [1, 2, 3]\n[[ship]]\nname = "cg47"\nfile = "ships/cg47.toml"\nsea_states = [7]\n')
             for sd, nev, p_pa in ((1, 10, 1.0e5), (2, 12, 3.0e5), (3, 14, 2.0e5)):
-                _write_relmotion(os.path.join(er, f"cg47_ss7_h150_u18_s{sd}", "relmotion.h5"), nev, 10)
+                _write_relmotion(os.path.join(er, f"cg47_ss7_h150_u18_s{sd}", "relmotion.h5"), nev, 10,
+                                 times=np.linspace(10.0, 1790.0, nev))
                 _write_loads(os.path.join(er, f"cg47_ss7_h150_u18_s{sd}", "loads.h5"), {"deck": (1.0e6, p_pa)})
             code4, err4 = call(["--runs", er, "--study", es, "--out", os.path.join(tmp, "ens"), "-q"])
             check(code4 == 0, f"ensemble study: exit {code4}: {err4}")
             ens = {r["quantity"]: r for r in read_csv(os.path.join(tmp, "ens", "ensemble.csv"))} if code4 == 0 else {}
             r = ens.get("incident_rate_per_30min", {})
             check(r.get("seeds") == "3" and r.get("value") == "12" and
-                  abs(float(r.get("ci95_low", 0)) - 25.21 / 3) < 0.01 and
-                  abs(float(r.get("ci95_high", 0)) - 49.84 / 3) < 0.01 and r.get("report") == "44",
+                  abs(float(r.get("low", 0)) - 25.21 / 3) < 0.01 and
+                  abs(float(r.get("high", 0)) - 49.84 / 3) < 0.01 and r.get("report") == "44",
                   f"ensemble rate and interval: {r}")
+            # A record of 21,176 steps of 0.17 s (3599.92 s) holds two whole windows.
+            two = window_counts([{"rel": {"incident_times": np.array([0.0, 1799.9, 1800.0, 3599.9]),
+                                          "duration_s": 21176 * 0.17}}])
+            check(two == [2, 2], f"30-min windows of a record a step short of 1 h: {two}")
+            win = {q: ens.get(f"window_30min_incidents_{q}", {}).get("value") for q in
+                   ("min", "median", "max", "fraction_at_threshold")}
+            check(win == {"min": "10", "median": "12", "max": "14", "fraction_at_threshold": "1"},
+                  f"ensemble: the 30-min windows' counts {win}")
+            r = ens.get("median_seed_max_pressure_Deck_atm", {})
+            check(r.get("value") == f"{2.0e5 / 1.01e5:.6g}" and r.get("low") == f"{1.0e5 / 1.01e5:.6g}",
+                  f"ensemble: median and range of the seeds' maxima {r}")
             r = ens.get("mean_highest_third_pressure_Deck_atm", {})
             check(r.get("value") == f"{3.0e5 / 1.01e5:.6g}", f"ensemble mean of the highest third: {r}")
             check(os.path.exists(os.path.join(tmp, "ens", "ensemble_convergence.png")), "ensemble convergence plot")
