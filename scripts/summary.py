@@ -519,6 +519,19 @@ def poisson_interval(n, conf=0.95):
     return lower, upper
 
 
+# Student t 0.975 quantiles for 1..30 degrees of freedom (any statistics table).
+_T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
+         2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048,
+         2.045, 2.042]
+
+
+def t975(df):
+    if df <= len(_T975):
+        return _T975[df - 1]
+    z = 1.959964  # Cornish-Fisher beyond the table (error < 1e-3 at df = 31)
+    return z + (z ** 3 + z) / (4 * df) + (5 * z ** 5 + 16 * z ** 3 + 3 * z) / (96 * df ** 2)
+
+
 def window_counts(cases):
     """Incidents (by start time) in each whole consecutive 30-min window of each case's record;
     [] when a record lacks the incident times or is shorter than 30 min. A record of N whole
@@ -1126,10 +1139,24 @@ class Summary:
                                  f"mean_highest_third_{q}_{col}_{unit}", len(vals), f"{t:.6g}",
                                  f"{mean_highest_third(vals):.6g}", "", "", ""])
             # The 30-min windows of every seed's record (what one LAMP-length run could have shown).
+            # Between seeds: the seeds' rates as a sample (a t interval), which holds whether or not
+            # the incidents come as a Poisson stream; they cluster in wave groups.
+            if len(per) > 1:
+                dur = [c["rel"]["duration_s"] for c in cs]
+                mean_s, sd_s = float(np.mean(per)), float(np.std(per, ddof=1))
+                half = t975(len(per) - 1) * sd_s / math.sqrt(len(per))
+                body[-1][4] += f"; seeds {mean_s:.2f} [{mean_s - half:.2f}, {mean_s + half:.2f}]"
+                rows.append([cond, c0["ship"], name_number(h), name_number(u), ss,
+                             "incident_rate_per_30min_between_seeds", len(cs), f"{sum(dur):.6g}", f"{mean_s:.6g}",
+                             f"{mean_s - half:.6g}", f"{mean_s + half:.6g}", ""])
             win = window_counts(cs)
             if win:
                 at = sum(1 for x in win if x >= thr)
-                wtxt = f"{min(win)} – {max(win)}, median {float(np.median(win)):g} ({at} of {len(win)} ≥ {thr:g})"
+                disp = float(np.var(win, ddof=1) / np.mean(win)) if len(win) > 1 and np.mean(win) > 0 else float("nan")
+                wtxt = (f"{min(win)} – {max(win)}, median {float(np.median(win)):g} ({at} of {len(win)} ≥ {thr:g}); "
+                        f"variance/mean {disp:.2f}")
+                rows.append([cond, c0["ship"], name_number(h), name_number(u), ss, "window_30min_dispersion_index",
+                             len(cs), f"{len(win) * 1800:.6g}", f"{disp:.6g}", "", "", ""])
                 allwin.append((cond, win, f"C{k % 10}"))
                 for q, v in (("min", min(win)), ("median", float(np.median(win))), ("max", max(win)),
                              ("fraction_at_threshold", at / len(win))):
@@ -1142,16 +1169,24 @@ class Summary:
             for col in self.ref["columns"]:
                 for q, unit in (("force", "MN"), ("pressure", "atm")):
                     scale = self.ref["force_unit_n"] if q == "force" else self.ref["atm_pa"]
-                    fits = []
+                    fits, ratios = [], []
                     for c in cs:
                         g = self.column_value(c, col, q)[1]
-                        m = c["loads"]["groups"][g]["mpm"].get(q) if c["loads"] and g in c["loads"]["groups"] else None
+                        v = c["loads"]["groups"].get(g) if c["loads"] else None
+                        m = v["mpm"].get(q) if v else None
                         if m is not None:
                             fits.append(m[0] / scale)
+                            ratios.append(m[0] / (v["force_n"] if q == "force" else v["pressure_pa"]))
                     if fits:
                         rows.append([cond, c0["ship"], name_number(h), name_number(u), ss,
                                      f"median_fitted_mpm_3h_{q}_{col}_{unit}", len(fits), f"{t:.6g}",
                                      f"{float(np.median(fits)):.6g}", f"{min(fits):.6g}", f"{max(fits):.6g}", ""])
+                        # The same seeds' fitted MPM over their own observed maximum (3-h seeds: the
+                        # mode of the 3-h maximum over one draw of it).
+                        rows.append([cond, c0["ship"], name_number(h), name_number(u), ss,
+                                     f"median_ratio_fitted_mpm_3h_to_seed_max_{q}_{col}", len(ratios), f"{t:.6g}",
+                                     f"{float(np.median(ratios)):.6g}", f"{min(ratios):.6g}", f"{max(ratios):.6g}",
+                                     ""])
                     vals = [abs(v) for v in (self.column_value(c, col, q)[0] for c in cs) if v is not None]
                     if vals:
                         rows.append([cond, c0["ship"], name_number(h), name_number(u), ss,
@@ -1190,14 +1225,21 @@ class Summary:
         fig.tight_layout()
         fig.savefig(os.path.join(outdir, "ensemble_convergence.png"), dpi=90, metadata={"Software": None})
         plt.close(fig)
-        w(md_table(["condition", "seeds", "record, h", "incidents", "rate per 30 min [95 %]", "per-seed range",
+        w(md_table(["condition", "seeds", "record, h", "incidents",
+                    "rate per 30 min: pooled [95 % Poisson]; seeds [95 % t]", "per-seed range",
                     "incidents per 30-min window", "report"], body))
-        w("\nThe 30-min windows are the consecutive half hours of each seed's record: the counts one "
-          "30-minute run, as in the report (§5), could have given. Loads: per column the largest over the "
+        w("\nRate: pooled over the seeds with the Poisson interval, then the mean of the seeds' rates with "
+          "the t interval between seeds. The 30-min windows are the consecutive half hours of each seed's "
+          "record: the counts one 30-minute run, as in the report (§5), could have given; their variance over "
+          "their mean is 1 for a Poisson stream, more where incidents come in wave groups, and then the "
+          "Poisson interval is too narrow (by about the square root of that ratio) and the between-seed one "
+          "is the one to use. Loads: per column the largest over the "
           "seeds, the mean of the highest third and the median [range] of the seeds' maxima, and the median "
           "[range] of the seeds' fitted 3-h most probable maxima (`loads`: generalised Pareto fit of the peaks "
-          "over threshold, docs/loads.md), where the peaks sufficed for a fit. With 3-h seeds the fitted MPM "
-          "and the observed 3-h maxima estimate the same thing.\n")
+          "over threshold, docs/loads.md), where the peaks sufficed for a fit, and the median [range] of "
+          "those seeds' fitted MPM over their own observed maximum. With 3-h seeds that ratio checks the fit: "
+          "the MPM is the mode of the 3-h maximum, a little below its median (about 0.9 of it for an "
+          "exponential tail with 40 peaks, less for a heavier tail).\n")
         ext = [r for r in rows if r[5].startswith(("max_", "mean_highest", "median_"))]
         if ext:
             w("\n" + md_table(["condition", "quantity", "seeds", "value", "range"],
@@ -1842,6 +1884,13 @@ def self_test():
                    ("min", "median", "max", "fraction_at_threshold")}
             check(win == {"min": "10", "median": "12", "max": "14", "fraction_at_threshold": "1"},
                   f"ensemble: the 30-min windows' counts {win}")
+            r = ens.get("incident_rate_per_30min_between_seeds", {})
+            check(r.get("value") == "12" and abs(float(r.get("low", 0)) - (12 - 4.303 * 2 / math.sqrt(3))) < 1e-4
+                  and abs(float(r.get("high", 0)) - (12 + 4.303 * 2 / math.sqrt(3))) < 1e-4,
+                  f"ensemble: the between-seed t interval (10, 12, 14 per 30 min) {r}")
+            r = ens.get("window_30min_dispersion_index", {})
+            check(r.get("value") == f"{4 / 12:.6g}", f"ensemble: the windows' variance/mean {r}")
+            check(abs(t975(40) - 2.021) < 1e-3, f"t quantile beyond the table: {t975(40)}")
             r = ens.get("median_seed_max_pressure_Deck_atm", {})
             check(r.get("value") == f"{2.0e5 / 1.01e5:.6g}" and r.get("low") == f"{1.0e5 / 1.01e5:.6g}",
                   f"ensemble: median and range of the seeds' maxima {r}")
