@@ -17,15 +17,22 @@ struct Vtx {
   Eigen::Vector3d r;
   double p, f;  // pressure, z - eta (<= 0 wet)
 };
-// Linear pressure over a triangle: adds -int p n dA to F and -int p (r - c) x n dA to M.
+// Linear pressure over a triangle (corners ra, rb, rc with pressures pa, pb, pc, corner sum rs,
+// outward area vector S of norm area): adds -int p n dA to F and -int p (r - c) x n dA to M.
+inline void add_linear(double pa, double pb, double pc, const Eigen::Vector3d& ra, const Eigen::Vector3d& rb,
+                       const Eigen::Vector3d& rc, const Eigen::Vector3d& rs, const Eigen::Vector3d& S, double area,
+                       const Eigen::Vector3d& about, HullForce& out) {
+  const double P = pa + pb + pc;
+  out.force -= (P / 3.0) * S;
+  const Eigen::Vector3d pr = (pa * ra + pb * rb + pc * rc + P * rs) / 12.0 - about * (P / 3.0);
+  out.moment -= pr.cross(S);
+  out.wetted_area += area;
+}
+// The same over a clipped triangle, whose area vector is computed here.
 inline void add_triangle(const Vtx& a, const Vtx& b, const Vtx& c, const Eigen::Vector3d& about, double w,
                          HullForce& out) {
   const Eigen::Vector3d S = 0.5 * w * (b.r - a.r).cross(c.r - a.r);  // area vector, outward
-  const double P = a.p + b.p + c.p;
-  out.force -= (P / 3.0) * S;
-  const Eigen::Vector3d pr = (a.p * a.r + b.p * b.r + c.p * c.r + P * (a.r + b.r + c.r)) / 12.0 - about * (P / 3.0);
-  out.moment -= pr.cross(S);
-  out.wetted_area += S.norm();
+  add_linear(a.p, b.p, c.p, a.r, b.r, c.r, a.r + b.r + c.r, S, S.norm(), about, out);
 }
 inline Vtx cut(const Vtx& a, const Vtx& b) {
   const double s = a.f / (a.f - b.f);
@@ -233,12 +240,7 @@ HullForce HullPressure::integrate(const Eigen::Vector3d& origin, const Eigen::Ma
     const int wet = (fa <= 0.0) + (fb <= 0.0) + (fc <= 0.0);
     if (wet == 0) continue;
     if (wet == 3) {
-      const double pa = p_[t[0]], pb = p_[t[1]], pc = p_[t[2]], P = pa + pb + pc;
-      const Eigen::Vector3d& S = sb_[ti];
-      body.force -= (P / 3.0) * S;
-      const Eigen::Vector3d pr = (pa * vb_[t[0]] + pb * vb_[t[1]] + pc * vb_[t[2]] + P * rsb_[ti]) / 12.0 - cb * (P / 3.0);
-      body.moment -= pr.cross(S);
-      body.wetted_area += ab_[ti];
+      add_linear(p_[t[0]], p_[t[1]], p_[t[2]], vb_[t[0]], vb_[t[1]], vb_[t[2]], rsb_[ti], sb_[ti], ab_[ti], cb, body);
       continue;
     }
     // Sutherland-Hodgman against f <= 0: a triangle gives a triangle or a quad.
